@@ -1,19 +1,12 @@
 /* map_out.c - ASCII pressure maps and PNG figures through gnuplot. */
 #include "map_out.h"
 
-#include <errno.h>
 #include <math.h>
-#include <spawn.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "gnuplot.h"
 #include "stream.h"
 #include "units.h"
-
-extern char **environ;
 
 /* Display value of a cell: kPa for Pa maps, as is otherwise. */
 static double shown(const struct fmt_map_panel *p, float c)
@@ -115,55 +108,23 @@ int fmt_map_ascii(FILE *f, const struct fmt_map_panel *p, int max_cols,
     return 0;
 }
 
-/* --- PNG through gnuplot ------------------------------------------------- */
+/* --- PNG through gnuplot (gnuplot.h) ------------------------------------ */
 
-/* Write s as a gnuplot double-quoted string. */
-static void gp_string(FILE *f, const char *s)
+int fmt_map_gp_data(FILE *f, const struct fmt_map_panel *p)
 {
-    fputc('"', f);
-    for (; s && *s; s++) {
-        if (*s == '"' || *s == '\\')
-            fputc('\\', f);
-        fputc(*s == '\n' ? ' ' : *s, f);
-    }
-    fputc('"', f);
-}
-
-/* A temporary file from template (modified in place), opened for writing. */
-static FILE *temp_open(char *tmpl, struct err *e)
-{
-    int fd = mkstemp(tmpl);
-    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
-    if (f == NULL) {
-        err_set(e, ERR_CANTCREAT, "cannot create temporary file %s: %s",
-                tmpl, strerror(errno));
-        if (fd >= 0) {
-            close(fd);
-            unlink(tmpl);
+    const struct map_grid *g = p->grid;
+    char bu[32], bv[32], bc[32];
+    fprintf(f, "# u_m v_m %s (cell centres; NaN: no value)\n",
+            unit_label(p));
+    for (size_t iv = 0; iv < g->nv; iv++) {
+        double v = g->v0_m + ((double)iv + 0.5) * g->dv_m;
+        for (size_t iu = 0; iu < g->nu; iu++) {
+            double u = g->u0_m + ((double)iu + 0.5) * g->du_m;
+            float c = p->cells[iv * g->nu + iu];
+            fprintf(f, "%s %s %s\n", fmt_dtoa(u, bu), fmt_dtoa(v, bv),
+                    isfinite(c) ? fmt_dtoa(shown(p, c), bc) : "NaN");
         }
-        tmpl[0] = '\0';
-    }
-    return f;
-}
-
-static int write_data(FILE *f, size_t n, const struct fmt_map_panel pn[])
-{
-    char buf[32];
-    for (size_t k = 0; k < n; k++) {
-        const struct map_grid *g = pn[k].grid;
-        for (size_t iv = 0; iv < g->nv; iv++) {
-            double v = g->v0_m + ((double)iv + 0.5) * g->dv_m;
-            for (size_t iu = 0; iu < g->nu; iu++) {
-                double u = g->u0_m + ((double)iu + 0.5) * g->du_m;
-                float c = pn[k].cells[iv * g->nu + iu];
-                fprintf(f, "%s ", fmt_dtoa(u, buf));
-                fprintf(f, "%s ", fmt_dtoa(v, buf));
-                fprintf(f, "%s\n",
-                        isfinite(c) ? fmt_dtoa(shown(&pn[k], c), buf) : "NaN");
-            }
-            fputc('\n', f);
-        }
-        fputs("\n\n", f); /* next gnuplot index */
+        fputc('\n', f);
     }
     return ferror(f) ? ERR_IO : 0;
 }
@@ -184,136 +145,71 @@ static double shared_max(size_t n, const struct fmt_map_panel pn[],
     return m > 0.0 ? m : 1.0;
 }
 
-static int write_script(FILE *f, const char *out_png, const char *data,
-                        const char *title, size_t n,
+static void write_panel(FILE *f, size_t k, size_t n,
                         const struct fmt_map_panel pn[])
 {
-    fprintf(f, "set terminal pngcairo size %zu,%d font \"sans,11\"\n",
-            (size_t)520 * n, 620);
-    fputs("set termoption noenhanced\nset output ", f);
-    gp_string(f, out_png);
-    fputs("\nset palette rgbformulae 7,5,15\nset tics out nomirror\n", f);
-    fputs("set xlabel \"u (m), + = occupant's left\"\n", f);
-    fputs("set ylabel \"v (m), height on the backrest\"\n", f);
+    const struct map_grid *g = pn[k].grid;
+    char lab[64];
+    fputs("set title ", f);
+    fmt_gp_str(f, pn[k].title);
+    snprintf(lab, sizeof lab, "pressure (%s)", unit_label(&pn[k]));
+    fputs("\nset cblabel ", f);
+    fmt_gp_str(f, lab);
+    fprintf(f, "\nset size ratio -1\nset xrange [%.17g:%.17g]\n",
+            g->u0_m, g->u0_m + g->du_m * (double)g->nu);
+    fprintf(f, "set yrange [%.17g:%.17g]\nset cbrange [0:%.17g]\n",
+            g->v0_m, g->v0_m + g->dv_m * (double)g->nv,
+            shared_max(n, pn, &pn[k]));
+    fputs("unset object 1\n", f);
+    if (pn[k].roi)
+        fprintf(f, "set object 1 rect from %.17g,%.17g to %.17g,%.17g front "
+                "fillstyle empty border lc rgb 'black' lw 2\n",
+                pn[k].roi->u0_m, pn[k].roi->v0_m, pn[k].roi->u1_m,
+                pn[k].roi->v1_m);
+    fprintf(f, "plot 'map-%zu.dat' using 1:2:3 with image notitle\n", k + 1);
+}
+
+static int write_figure(struct fmt_gp *gp, const char *title, size_t n,
+                        const struct fmt_map_panel pn[], struct err *e)
+{
+    for (size_t k = 0; k < n; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "map-%zu.dat", k + 1);
+        FILE *d;
+        int rc = fmt_gp_data(gp, name, &d, e);
+        if (rc != 0)
+            return rc;
+        fmt_map_gp_data(d, &pn[k]);
+        if ((rc = fmt_gp_data_close(d, e)) != 0)
+            return rc;
+    }
+    FILE *f = gp->script;
+    fputs("set tics out nomirror\n"
+          "set xlabel 'u (m), + = occupant''s left'\n"
+          "set ylabel 'v (m), height on the backrest'\n", f);
     fprintf(f, "set multiplot layout 1,%zu", n);
     if (title) {
         fputs(" title ", f);
-        gp_string(f, title);
+        fmt_gp_str(f, title);
     }
     fputc('\n', f);
-    for (size_t k = 0; k < n; k++) {
-        const struct map_grid *g = pn[k].grid;
-        fputs("set title ", f);
-        gp_string(f, pn[k].title ? pn[k].title : "");
-        fputs("\nset cblabel ", f);
-        char lab[64];
-        snprintf(lab, sizeof lab, "pressure (%s)", unit_label(&pn[k]));
-        gp_string(f, lab);
-        fprintf(f, "\nset size ratio -1\nset xrange [%.17g:%.17g]\n",
-                g->u0_m, g->u0_m + g->du_m * (double)g->nu);
-        fprintf(f, "set yrange [%.17g:%.17g]\nset cbrange [0:%.17g]\n",
-                g->v0_m, g->v0_m + g->dv_m * (double)g->nv,
-                shared_max(n, pn, &pn[k]));
-        fputs("unset object 1\n", f);
-        if (pn[k].roi)
-            fprintf(f,
-                    "set object 1 rect from %.17g,%.17g to %.17g,%.17g "
-                    "front fillstyle empty border lc rgb \"white\" lw 2\n",
-                    pn[k].roi->u0_m, pn[k].roi->v0_m, pn[k].roi->u1_m,
-                    pn[k].roi->v1_m);
-        fputs("plot ", f);
-        gp_string(f, data);
-        fprintf(f, " index %zu using 1:2:3 with image notitle\n", k);
-    }
+    for (size_t k = 0; k < n; k++)
+        write_panel(f, k, n, pn);
     fputs("unset multiplot\nset output\n", f);
-    return ferror(f) ? ERR_IO : 0;
-}
-
-static int run_gnuplot(const char *script, struct err *e)
-{
-    char *argv[] = {"gnuplot", (char *)script, NULL};
-    pid_t pid;
-    int st, rc = posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ);
-    if (rc != 0)
-        return err_set(e, ERR_INTERNAL, "cannot run gnuplot: %s",
-                       strerror(rc));
-    while (waitpid(pid, &st, 0) < 0)
-        if (errno != EINTR)
-            return err_set(e, ERR_INTERNAL, "waiting for gnuplot: %s",
-                           strerror(errno));
-    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
-        return err_set(e, ERR_INTERNAL,
-                       WIFEXITED(st) && WEXITSTATUS(st) == 127
-                           ? "gnuplot is not installed (package gnuplot-nox)"
-                           : "gnuplot failed (status %d)",
-                       WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st));
     return 0;
 }
 
 int fmt_map_png(const char *path, const char *title, size_t n_panels,
                 const struct fmt_map_panel panels[], struct err *e)
 {
-    const char *tmpdir = getenv("TMPDIR");
-    char data[512], script[512], png[1024];
-    FILE *fd = NULL, *fs = NULL, *fp = NULL;
-    int rc = 0;
+    struct fmt_gp gp;
     if (n_panels == 0)
         return err_set(e, ERR_DATA, "no map to draw");
-    tmpdir = tmpdir && *tmpdir ? tmpdir : "/tmp";
-    snprintf(data, sizeof data, "%s/seat-map-XXXXXX", tmpdir);
-    if (strlen(path) + 12 > sizeof png)
-        return err_set(e, ERR_CANTCREAT, "%s: name too long", path);
-    script[0] = png[0] = '\0'; /* not created yet: nothing to remove */
-    if ((fd = temp_open(data, e)) == NULL) {
-        rc = ERR_CANTCREAT;
-        goto out;
-    }
-    snprintf(script, sizeof script, "%s/seat-map-gp-XXXXXX", tmpdir);
-    if ((fs = temp_open(script, e)) == NULL) {
-        rc = ERR_CANTCREAT;
-        goto out;
-    }
-    snprintf(png, sizeof png, "%s.tmpXXXXXX", path);
-    if ((fp = temp_open(png, e)) == NULL) {
-        rc = ERR_CANTCREAT;
-        goto out;
-    }
-    /* mkstemp makes 0600; a figure is as readable as any new file */
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fileno(fp), 0666 & ~mask);
-    fclose(fp);
-    fp = NULL;
-    if (write_data(fd, n_panels, panels) != 0 ||
-        write_script(fs, png, data, title, n_panels, panels) != 0) {
-        rc = err_set(e, ERR_IO, "cannot write temporary files in %s", tmpdir);
-        goto out;
-    }
-    int c1 = fclose(fd), c2 = fclose(fs);
-    fd = fs = NULL;
-    if (c1 != 0 || c2 != 0) {
-        rc = err_set(e, ERR_IO, "cannot write temporary files in %s", tmpdir);
-        goto out;
-    }
-    if ((rc = run_gnuplot(script, e)) != 0)
-        goto out;
-    if (rename(png, path) != 0) {
-        rc = err_set(e, ERR_CANTCREAT, "cannot create %s: %s", path,
-                     strerror(errno));
-        goto out;
-    }
-    png[0] = '\0';
-out:
-    if (fd)
-        fclose(fd);
-    if (fs)
-        fclose(fs);
-    /* temp_open empties a name it could not create */
-    if (data[0])
-        unlink(data);
-    if (script[0])
-        unlink(script);
-    if (png[0])
-        unlink(png);
+    int rc = fmt_gp_open(&gp, "seat-map", 520 * (int)n_panels, 620, e);
+    if (rc == 0)
+        rc = write_figure(&gp, title, n_panels, panels, e);
+    if (rc == 0)
+        rc = fmt_gp_draw(&gp, path, e);
+    fmt_gp_close(&gp);
     return rc;
 }

@@ -42,13 +42,18 @@ struct fmt_map_panel {
 int fmt_map_ascii(FILE *f, const struct fmt_map_panel *panel, int max_cols,
                   struct err *e);
 
+/* Write panel p's cells for gnuplot: "u_m v_m value" per cell centre
+ * (value in the drawn unit, NaN for a missing cell), a blank line after
+ * each row (gnuplot's grid form, for `with image`).  0 or ERR_IO. */
+int fmt_map_gp_data(FILE *f, const struct fmt_map_panel *p);
+
 /* Draw n_panels panels side by side into the PNG path, with a figure title
  * (may be NULL), axes u (m) and v (m) with equal scales, one colour bar per
- * panel (panels in the same unit share its range) and each panel's ROI.
- * The grid data and the gnuplot script go to temporary files (TMPDIR or
- * /tmp), the figure to a temporary name beside path, renamed into place
- * when gnuplot succeeds.  Returns 0, ERR_CANTCREAT / ERR_IO (files),
- * ERR_INTERNAL (gnuplot missing or failed; its messages pass to stderr). */
+ * panel (panels in the same unit share its range; viridis, zero white) and
+ * each panel's ROI.  Drawn through gnuplot.h: titles are passed as data,
+ * the figure appears at path only when complete.  Returns 0, ERR_CANTCREAT
+ * (path), ERR_IO (a write failed, a full disk), ERR_INTERNAL (gnuplot
+ * missing or failed, its message quoted). */
 int fmt_map_png(const char *path, const char *title, size_t n_panels,
                 const struct fmt_map_panel panels[], struct err *e);
 

@@ -1,9 +1,9 @@
 /* material_figure.h - the figure of a material fit (seat-material --png):
  * left, the measured stress-strain points (one colour per loading curve)
  * and the fitted curve sigma(eps); right, the (P, E) pairs, the fitted
- * E(P) over its valid range and, optionally, a reference E(P) dashed.  Drawn by gnuplot (pngcairo terminal) from
- * temporary data files; the PNG is written beside its final name and
- * renamed into place only when gnuplot succeeded. */
+ * E(P) over its valid range and, optionally, a reference E(P) dashed.
+ * Drawn through the gnuplot runner (gnuplot.h): the title and the labels
+ * are passed as data, and the PNG appears under its name only complete. */
 #ifndef SEAT_MATERIAL_FIGURE_H
 #define SEAT_MATERIAL_FIGURE_H
 
@@ -28,10 +28,10 @@ struct fmt_mat_figure {
     const double *ref_P_Pa, *ref_E_Pa;
 };
 
-/* Write the figure to png_path.  ERR_IO if a temporary file cannot be
- * written, ERR_INTERNAL if gnuplot cannot be run or fails (its first
- * message line quoted), ERR_CANTCREAT if the PNG cannot be renamed into
- * place.  Temporary files are removed in every case. */
+/* Write the figure to png_path.  ERR_CANTCREAT if png_path cannot be
+ * created, ERR_IO if a file cannot be written or the figure is incomplete
+ * (a full disk), ERR_INTERNAL if gnuplot cannot be run or fails (its
+ * message quoted).  Temporary files are removed in every case. */
 int fmt_material_figure(const char *png_path, const struct fmt_mat_figure *f,
                         struct err *e);
 

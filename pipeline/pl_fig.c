@@ -1,4 +1,5 @@
-/* pl_fig.c - PNG figures through gnuplot, and ASCII maps (see pl_fig.h). */
+/* pl_fig.c - the paper's PNG figures through the gnuplot runner
+ * (gnuplot.h), and ASCII maps (see pl_fig.h). */
 #include "pl_fig.h"
 
 #include <errno.h>
@@ -6,9 +7,9 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "gnuplot.h"
+#include "map_out.h"
 #include "units.h"
 
 #define PANEL_W_PX 560
@@ -43,27 +44,6 @@ static int mkdir_p(const char *dir, struct err *e)
     }
 }
 
-static int run_gnuplot(const char *script, struct err *e)
-{
-    fflush(NULL);
-    pid_t pid = fork();
-    int ws = 0;
-    if (pid < 0)
-        return err_set(e, ERR_INTERNAL, "fork: %s", strerror(errno));
-    if (pid == 0) {
-        execlp("gnuplot", "gnuplot", script, (char *)NULL);
-        _exit(127);
-    }
-    while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
-        ;
-    if (!WIFEXITED(ws) || WEXITSTATUS(ws) != 0)
-        return err_set(e, ERR_INTERNAL, "gnuplot %s failed (status %d%s)",
-                       script, WIFEXITED(ws) ? WEXITSTATUS(ws) : -1,
-                       WIFEXITED(ws) && WEXITSTATUS(ws) == 127
-                           ? ": is gnuplot installed?" : "");
-    return 0;
-}
-
 static double fig_peak_Pa(const struct map_grid *g, const float *c)
 {
     double m = 0;
@@ -73,48 +53,38 @@ static double fig_peak_Pa(const struct map_grid *g, const float *c)
     return m;
 }
 
-static int write_map_dat(const char *path, const struct map_grid *g,
-                         const float *c, struct err *e)
+static void write_rect_dat(FILE *f, const struct pl_panel *p)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return err_set(e, ERR_CANTCREAT, "%s: %s", path, strerror(errno));
-    fprintf(f, "# u_m v_m p_kPa (cell centres)\n");
-    for (size_t iv = 0; iv < g->nv; iv++) {
-        for (size_t iu = 0; iu < g->nu; iu++)
-            fprintf(f, "%.6g %.6g %.6g\n", g->u0_m + ((double)iu + 0.5) * g->du_m,
-                    g->v0_m + ((double)iv + 0.5) * g->dv_m,
-                    c[iv * g->nu + iu] / UNIT_PA_PER_KPA);
-        fputc('\n', f);
-    }
-    if (fclose(f) != 0)
-        return err_set(e, ERR_IO, "%s: write failed", path);
-    return 0;
-}
-
-static int write_rect_dat(const char *path, const struct pl_panel *p,
-                          struct err *e)
-{
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return err_set(e, ERR_CANTCREAT, "%s: %s", path, strerror(errno));
     fprintf(f, "# u_m v_m half_w_m half_h_m value\n");
     for (size_t i = 0; i < p->n_rect; i++) {
         const double *r = p->rect + 5 * i;
         fprintf(f, "%.6g %.6g %.6g %.6g %.6g\n", (r[0] + r[1]) / 2,
                 (r[2] + r[3]) / 2, (r[1] - r[0]) / 2, (r[3] - r[2]) / 2, r[4]);
     }
-    if (fclose(f) != 0)
-        return err_set(e, ERR_IO, "%s: write failed", path);
-    return 0;
+}
+
+/* Panel k's data as NAME-K.dat in the figure's folder. */
+static int write_panel_dat(struct fmt_gp *gp, const char *name, size_t k,
+                           const struct pl_panel *p, struct err *e)
+{
+    char file[FMT_GP_NAME_LEN];
+    FILE *f;
+    int rc;
+    snprintf(file, sizeof file, "%s-%zu.dat", name, k + 1);
+    if ((rc = fmt_gp_data(gp, file, &f, e)) != 0)
+        return rc;
+    if (p->g) {
+        struct fmt_map_panel mp = {p->title, p->g, p->cells_Pa, NULL, NULL};
+        fmt_map_gp_data(f, &mp);
+    } else {
+        write_rect_dat(f, p);
+    }
+    return fmt_gp_data_close(f, e);
 }
 
 static void gp_common(FILE *gp)
 {
-    /* white = no contact; blue to red = low to high pressure */
-    fputs("set palette defined (0 '#ffffff', 0.08 '#c6dbef', 0.3 '#2171b5', "
-          "0.55 '#41ab5d', 0.75 '#fee000', 0.9 '#f03b20', 1 '#800026')\n"
-          "set size ratio -1\nset tics out nomirror\n"
+    fputs("set size ratio -1\nset tics out nomirror\n"
           "set xlabel 'u, lateral (m), + = occupant left'\n"
           "set ylabel 'v, height along backrest (m)'\n"
           "set key off\nset grid front lc rgb '#bbbbbb' lw 0.5 dt 3\n",
@@ -134,17 +104,99 @@ static void gp_regions(FILE *gp)
                 regions[i].v_m);
 }
 
-int pl_fig_maps(const char *dir, const char *name, const char *title,
-                const struct pl_panel *p, size_t n, struct err *e)
+/* The axes of panel k: its grid, or its rectangles on the axes of the
+ * first map beside it. */
+static void panel_axes(const struct pl_panel *p, size_t k, size_t n,
+                       double ax[4])
 {
-    char data[1024], gpath[1100], dat[1200], png[1100];
-    double peak_kPa = 0;
-    FILE *gp;
-    int rc;
+    if (p[k].g) {
+        const struct map_grid *g = p[k].g;
+        ax[0] = g->u0_m;
+        ax[1] = g->u0_m + (double)g->nu * g->du_m;
+        ax[2] = g->v0_m;
+        ax[3] = g->v0_m + (double)g->nv * g->dv_m;
+        return;
+    }
+    ax[0] = ax[1] = ax[2] = ax[3] = 0;
+    for (size_t i = 0; i < p[k].n_rect; i++) {
+        const double *r = p[k].rect + 5 * i;
+        if (i == 0 || r[0] < ax[0]) ax[0] = r[0];
+        if (i == 0 || r[1] > ax[1]) ax[1] = r[1];
+        if (r[3] > ax[3]) ax[3] = r[3];
+    }
+    ax[0] -= 0.02;
+    ax[1] += 0.02;
+    ax[3] = ax[3] > 0.5 ? ax[3] : 0.5;
+    for (size_t q = 0; q < n; q++)
+        if (p[q].g) { /* the same axes as the map beside it */
+            const struct map_grid *g = p[q].g;
+            if (g->u0_m < ax[0])
+                ax[0] = g->u0_m;
+            if (g->u0_m + (double)g->nu * g->du_m > ax[1])
+                ax[1] = g->u0_m + (double)g->nu * g->du_m;
+            break;
+        }
+}
 
-    snprintf(data, sizeof data, "%s/data", dir);
+static void write_panel(FILE *gp, const char *name, size_t k,
+                        const struct pl_panel *p, size_t n, double peak_kPa)
+{
+    double ax[4];
+    panel_axes(p, k, n, ax);
+    fputs("unset arrow\nunset label\nunset object\nset title ", gp);
+    fmt_gp_str(gp, p[k].title);
+    fprintf(gp, "\nset xrange [%g:%g]\nset yrange [%g:%g]\n", ax[0], ax[1],
+            ax[2], ax[3]);
+    gp_regions(gp);
+    if (p[k].mark_lumbar)
+        fprintf(gp, "set object 1 rect from %g,%g to %g,%g front "
+                "fs empty border lc rgb '#000000' lw 3 dt 1\n"
+                "set label 'lumbar 0.08-0.2 m' at %g,%g left front "
+                "font ',9,Bold'\n",
+                ax[0] + 0.005, LUMBAR_LO_M, ax[1] - 0.005, LUMBAR_HI_M,
+                ax[0] + 0.01, LUMBAR_HI_M + 0.012);
+    if (p[k].g) {
+        if (p[k].own_scale)
+            fprintf(gp, "set cbrange [0:*]\n");
+        else
+            fprintf(gp, "set cbrange [0:%g]\n", peak_kPa);
+        fprintf(gp, "set cblabel 'pressure (kPa)'\n"
+                "plot '%s-%zu.dat' using 1:2:3 with image\n", name, k + 1);
+    } else {
+        fputs("set cbrange [0:*]\nset cblabel ", gp);
+        fmt_gp_str(gp, p[k].units);
+        /* outline discrete sensors; a dense mat's cells stay plain */
+        fprintf(gp, "\nset style fill solid 1.0 %s\n"
+                "plot '%s-%zu.dat' using 1:2:3:4:5 with boxxyerror "
+                "lc palette\n",
+                p[k].n_rect <= 64 ? "border lc rgb '#333333'" : "noborder",
+                name, k + 1);
+    }
+}
+
+/* Draw the figure as DIR/NAME.png, then keep its script and data in
+ * DIR/data. */
+static int draw(struct fmt_gp *gp, const char *dir, const char *name,
+                struct err *e)
+{
+    char data[1024], png[1100];
+    int rc;
+    if (snprintf(data, sizeof data, "%s/data", dir) >= (int)sizeof data)
+        return err_set(e, ERR_CANTCREAT, "%s: name too long", dir);
     if ((rc = mkdir_p(data, e)) != 0)
         return rc;
+    snprintf(png, sizeof png, "%s/%s.png", dir, name);
+    if ((rc = fmt_gp_draw(gp, png, e)) != 0)
+        return rc;
+    return fmt_gp_keep(gp, data, e);
+}
+
+static int fig_maps(struct fmt_gp *gp, const char *dir, const char *name,
+                    const char *title, const struct pl_panel *p, size_t n,
+                    struct err *e)
+{
+    double peak_kPa = 0;
+    int rc;
     for (size_t k = 0; k < n; k++)
         if (p[k].g && !p[k].own_scale) {
             double pk = fig_peak_Pa(p[k].g, p[k].cells_Pa) / UNIT_PA_PER_KPA;
@@ -153,156 +205,114 @@ int pl_fig_maps(const char *dir, const char *name, const char *title,
         }
     if (!(peak_kPa > 0))
         peak_kPa = 1;
-    snprintf(gpath, sizeof gpath, "%s/%s.gp", data, name);
-    snprintf(png, sizeof png, "%s/%s.png", dir, name);
-    if (!(gp = fopen(gpath, "w")))
-        return err_set(e, ERR_CANTCREAT, "%s: %s", gpath, strerror(errno));
-    fprintf(gp, "# %s - written by seat-pipeline paper; run: gnuplot %s\n",
-            name, gpath);
-    fprintf(gp, "set terminal pngcairo size %d,%d font 'Sans,11'\n",
-            PANEL_W_PX * (int)n, PANEL_H_PX);
-    fprintf(gp, "set output '%s'\n", png);
-    gp_common(gp);
-    fprintf(gp, "set multiplot layout 1,%zu title '%s' font ',14'\n", n, title);
-    for (size_t k = 0; k < n; k++) {
-        double u_lo, u_hi, v_lo, v_hi;
-        snprintf(dat, sizeof dat, "%s/%s-%zu.dat", data, name, k + 1);
-        if (p[k].g) {
-            const struct map_grid *g = p[k].g;
-            if ((rc = write_map_dat(dat, g, p[k].cells_Pa, e)) != 0)
-                goto fail;
-            u_lo = g->u0_m;
-            u_hi = g->u0_m + (double)g->nu * g->du_m;
-            v_lo = g->v0_m;
-            v_hi = g->v0_m + (double)g->nv * g->dv_m;
-        } else {
-            if ((rc = write_rect_dat(dat, &p[k], e)) != 0)
-                goto fail;
-            u_lo = u_hi = v_lo = v_hi = 0;
-            for (size_t i = 0; i < p[k].n_rect; i++) {
-                const double *r = p[k].rect + 5 * i;
-                if (i == 0 || r[0] < u_lo) u_lo = r[0];
-                if (i == 0 || r[1] > u_hi) u_hi = r[1];
-                if (r[3] > v_hi) v_hi = r[3];
-            }
-            u_lo -= 0.02;
-            u_hi += 0.02;
-            v_hi = v_hi > 0.5 ? v_hi : 0.5;
-            for (size_t q = 0; q < n; q++)
-                if (p[q].g) { /* the same axes as the map beside it */
-                    const struct map_grid *g = p[q].g;
-                    if (g->u0_m < u_lo)
-                        u_lo = g->u0_m;
-                    if (g->u0_m + (double)g->nu * g->du_m > u_hi)
-                        u_hi = g->u0_m + (double)g->nu * g->du_m;
-                    break;
-                }
-        }
-        fprintf(gp, "unset arrow\nunset label\nunset object\n");
-        fprintf(gp, "set title '%s' noenhanced\n", p[k].title);
-        fprintf(gp, "set xrange [%g:%g]\nset yrange [%g:%g]\n", u_lo, u_hi,
-                v_lo, v_hi);
-        gp_regions(gp);
-        if (p[k].mark_lumbar)
-            fprintf(gp, "set object 1 rect from %g,%g to %g,%g front "
-                    "fs empty border lc rgb '#000000' lw 3 dt 1\n"
-                    "set label 'lumbar 0.08-0.2 m' at %g,%g left front "
-                    "font ',9,Bold'\n",
-                    u_lo + 0.005, LUMBAR_LO_M, u_hi - 0.005, LUMBAR_HI_M,
-                    u_lo + 0.01, LUMBAR_HI_M + 0.012);
-        if (p[k].g) {
-            if (p[k].own_scale)
-                fprintf(gp, "set cbrange [0:*]\n");
-            else
-                fprintf(gp, "set cbrange [0:%g]\n", peak_kPa);
-            fprintf(gp, "set cblabel 'pressure (kPa)'\n");
-            fprintf(gp, "plot '%s' using 1:2:3 with image\n", dat);
-        } else {
-            fprintf(gp, "set cbrange [0:*]\nset cblabel '%s'\n",
-                    p[k].units ? p[k].units : "");
-            /* outline discrete sensors; a dense mat's cells stay plain */
-            fprintf(gp, "set style fill solid 1.0 %s\n"
-                    "plot '%s' using 1:2:3:4:5 with boxxyerror lc palette\n",
-                    p[k].n_rect <= 64 ? "border lc rgb '#333333'"
-                                      : "noborder", dat);
-        }
-    }
-    fprintf(gp, "unset multiplot\n");
-    if (fclose(gp) != 0)
-        return err_set(e, ERR_IO, "%s: write failed", gpath);
-    return run_gnuplot(gpath, e);
-fail:
-    fclose(gp);
+    if ((rc = fmt_gp_open(gp, name, PANEL_W_PX * (int)n, PANEL_H_PX, e)))
+        return rc;
+    for (size_t k = 0; k < n; k++)
+        if ((rc = write_panel_dat(gp, name, k, &p[k], e)) != 0)
+            return rc;
+    gp_common(gp->script);
+    fprintf(gp->script, "set multiplot layout 1,%zu title ", n);
+    fmt_gp_str(gp->script, title);
+    fputs(" font ',14'\n", gp->script);
+    for (size_t k = 0; k < n; k++)
+        write_panel(gp->script, name, k, p, n, peak_kPa);
+    fputs("unset multiplot\n", gp->script);
+    return draw(gp, dir, name, e);
+}
+
+int pl_fig_maps(const char *dir, const char *name, const char *title,
+                const struct pl_panel *p, size_t n, struct err *e)
+{
+    struct fmt_gp gp;
+    int rc = fig_maps(&gp, dir, name, title, p, n, e);
+    fmt_gp_close(&gp);
     return rc;
+}
+
+static const int sweep_segs[] = {5, 6, 7, 8}; /* lumbar .. cervical */
+static const char *const sweep_seg_names[] = {"lumbar", "thoracic-2",
+                                              "thoracic-1", "cervical"};
+
+/* One block per posture: recline peak area load(5..8). */
+static void write_sweep_dat(FILE *f, const struct pl_sweep_series *s)
+{
+    for (size_t k = 0; k < s->n_post; k++) {
+        fputs("# recline_deg peak_kPa area_cm2 fn_N(lumbar thoracic-2 "
+              "thoracic-1 cervical)\n", f);
+        for (size_t i = 0; i < s->n_rec; i++) {
+            fprintf(f, "%g %.6g %.6g", s->recline_deg[i], s->peak_kPa[k][i],
+                    s->area_cm2[k][i]);
+            for (size_t j = 0; j < 4; j++)
+                fprintf(f, " %.6g", s->load_N[k][sweep_segs[j] - 1][i]);
+            fputc('\n', f);
+        }
+        fputs("\n\n", f);
+    }
+}
+
+/* "plot" one line per posture of column col (col 0: the four segments'
+ * columns 4..7, one line each). */
+static void plot_sweep(FILE *gp, const char *dat,
+                       const struct pl_sweep_series *s, size_t col)
+{
+    fputs("plot ", gp);
+    for (size_t k = 0; k < s->n_post; k++)
+        for (size_t j = 0; j < (col ? 1 : 4); j++) {
+            fprintf(gp, "%s'%s' index %zu using 1:%zu with linespoints lw 2 "
+                    "pt %zu ", k || j ? ", " : "", dat, k, col ? col : 4 + j,
+                    5 + 2 * k);
+            if (!col)
+                fprintf(gp, "lc %zu dt %zu ", j + 1, k + 1);
+            fputs("title ", gp);
+            char lab[160];
+            snprintf(lab, sizeof lab, "%s%s%s", s->posture[k],
+                     col ? "" : ", ", col ? "" : sweep_seg_names[j]);
+            fmt_gp_str(gp, lab);
+        }
+    fputc('\n', gp);
+}
+
+static int fig_sweep(struct fmt_gp *gp, const char *dir, const char *name,
+                     const struct pl_sweep_series *s, struct err *e)
+{
+    char dat[FMT_GP_NAME_LEN];
+    FILE *f;
+    int rc;
+    if ((rc = fmt_gp_open(gp, name, 900, 1200, e)) != 0)
+        return rc;
+    snprintf(dat, sizeof dat, "%s.dat", name);
+    if ((rc = fmt_gp_data(gp, dat, &f, e)) != 0)
+        return rc;
+    write_sweep_dat(f, s);
+    if ((rc = fmt_gp_data_close(f, e)) != 0)
+        return rc;
+    fputs("set datafile missing 'nan'\n"
+          "set multiplot layout 3,1 title 'Recline sweep, paper subject "
+          "(175 cm, 85 kg)' font ',14'\n"
+          "set xrange [90:180]\nset xtics 10\nset grid\n"
+          "set key outside right top\nset tics out nomirror\n"
+          "set lmargin at screen 0.09\nset rmargin at screen 0.70\n"
+          "set xlabel 'recline angle (degree)'\n"
+          "set title 'Peak contact pressure'\n"
+          "set ylabel 'peak pressure (kPa)'\n", gp->script);
+    plot_sweep(gp->script, dat, s, 2);
+    fputs("set title 'Contact area (sum of the ellipses, both sides)'\n"
+          "set ylabel 'contact area (cm\xc2\xb2)'\n", gp->script);
+    plot_sweep(gp->script, dat, s, 3);
+    fputs("set title 'Normal load on the backrest per segment'\n"
+          "set ylabel 'normal force f_n (N)'\n", gp->script);
+    plot_sweep(gp->script, dat, s, 0);
+    fputs("unset multiplot\n", gp->script);
+    return draw(gp, dir, name, e);
 }
 
 int pl_fig_sweep(const char *dir, const char *name,
                  const struct pl_sweep_series *s, struct err *e)
 {
-    static const int segs[] = {5, 6, 7, 8}; /* lumbar .. cervical */
-    static const char *const seg_names[] = {"lumbar", "thoracic-2",
-                                            "thoracic-1", "cervical"};
-    char data[1024], gpath[1100], dat[1200], png[1100];
-    FILE *gp, *f;
-    int rc;
-
-    snprintf(data, sizeof data, "%s/data", dir);
-    if ((rc = mkdir_p(data, e)) != 0)
-        return rc;
-    snprintf(dat, sizeof dat, "%s/%s.dat", data, name);
-    if (!(f = fopen(dat, "w")))
-        return err_set(e, ERR_CANTCREAT, "%s: %s", dat, strerror(errno));
-    /* one block per posture: recline peak area load(5..8) */
-    for (size_t k = 0; k < s->n_post; k++) {
-        fprintf(f, "# posture %s: recline_deg peak_kPa area_cm2 fn_N(lumbar "
-                "thoracic-2 thoracic-1 cervical)\n", s->posture[k]);
-        for (size_t i = 0; i < s->n_rec; i++) {
-            fprintf(f, "%g %.6g %.6g", s->recline_deg[i], s->peak_kPa[k][i],
-                    s->area_cm2[k][i]);
-            for (size_t j = 0; j < 4; j++)
-                fprintf(f, " %.6g", s->load_N[k][segs[j] - 1][i]);
-            fputc('\n', f);
-        }
-        fputs("\n\n", f);
-    }
-    if (fclose(f) != 0)
-        return err_set(e, ERR_IO, "%s: write failed", dat);
-    snprintf(gpath, sizeof gpath, "%s/%s.gp", data, name);
-    snprintf(png, sizeof png, "%s/%s.png", dir, name);
-    if (!(gp = fopen(gpath, "w")))
-        return err_set(e, ERR_CANTCREAT, "%s: %s", gpath, strerror(errno));
-    fprintf(gp, "# %s - written by seat-pipeline paper; run: gnuplot %s\n"
-            "set terminal pngcairo size 900,1200 font 'Sans,11'\n"
-            "set output '%s'\nset datafile missing 'nan'\n"
-            "set multiplot layout 3,1 title 'Recline sweep, paper subject "
-            "(175 cm, 85 kg)' font ',14'\n"
-            "set xrange [90:180]\nset xtics 10\nset grid\n"
-            "set key outside right top\nset tics out nomirror\n"
-            "set lmargin at screen 0.09\nset rmargin at screen 0.70\n"
-            "set xlabel 'recline angle (degree)'\n",
-            name, gpath, png);
-    fputs("set title 'Peak contact pressure'\nset ylabel 'peak pressure (kPa)'\n"
-          "plot ", gp);
-    for (size_t k = 0; k < s->n_post; k++)
-        fprintf(gp, "%s'%s' index %zu using 1:2 with linespoints lw 2 pt %zu "
-                "title '%s'", k ? ", " : "", dat, k, 5 + 2 * k, s->posture[k]);
-    fputs("\nset title 'Contact area (sum of the ellipses, both sides)'\n"
-          "set ylabel 'contact area (cm^2)'\nplot ", gp);
-    for (size_t k = 0; k < s->n_post; k++)
-        fprintf(gp, "%s'%s' index %zu using 1:3 with linespoints lw 2 pt %zu "
-                "title '%s'", k ? ", " : "", dat, k, 5 + 2 * k, s->posture[k]);
-    fputs("\nset title 'Normal load on the backrest per segment'\n"
-          "set ylabel 'normal force f_n (N)'\nplot ", gp);
-    for (size_t k = 0; k < s->n_post; k++)
-        for (size_t j = 0; j < 4; j++)
-            fprintf(gp, "%s'%s' index %zu using 1:%zu with linespoints lw 2 "
-                    "lc %zu dt %zu pt %zu title '%s, %s'",
-                    k || j ? ", " : "", dat, k, 4 + j, j + 1, k + 1,
-                    5 + 2 * k, s->posture[k], seg_names[j]);
-    fputs("\nunset multiplot\n", gp);
-    if (fclose(gp) != 0)
-        return err_set(e, ERR_IO, "%s: write failed", gpath);
-    return run_gnuplot(gpath, e);
+    struct fmt_gp gp;
+    int rc = fig_sweep(&gp, dir, name, s, e);
+    fmt_gp_close(&gp);
+    return rc;
 }
 
 void pl_ascii_map(FILE *f, const char *title, const struct map_grid *g,

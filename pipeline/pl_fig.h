@@ -1,5 +1,6 @@
-/* pl_fig.h - the paper job's pictures: PNG figures drawn by gnuplot
- * (pngcairo) from data files written beside them, and ASCII maps for the
+/* pl_fig.h - the paper job's pictures: PNG figures drawn through the
+ * gnuplot runner (formats/gnuplot.h: titles passed as data, a figure only
+ * complete under its name; viridis, zero white), and ASCII maps for the
  * terminal.  Every figure has axes with units and a colour bar; the body
  * regions of the paper's section 3 (pelvis 0-0.08 m, lumbar 0.08-0.2,
  * thoracic-2 0.2-0.35, thoracic-1 0.35-0.47, cervical 0.47-0.5) are marked
@@ -26,9 +27,12 @@ struct pl_panel {
     int mark_lumbar;          /* 1: draw the 0.08-0.2 m box */
 };
 
-/* Write DIR/NAME.png (and NAME.gp, NAME-K.dat beside it, in DIR/data) with
- * the panels side by side; map panels share one colour range unless
- * own_scale.  ERR_IO naming the file; ERR_INTERNAL if gnuplot fails. */
+/* Write DIR/NAME.png with the panels side by side, then its script and
+ * data as DIR/data/NAME.gp and NAME-K.dat (each renamed into place when
+ * complete; `gnuplot NAME.gp` in DIR/data redraws NAME.png there); map
+ * panels share one colour range unless own_scale.  Errors as
+ * fmt_gp_draw's (73 cannot create, 74 write error or full disk, 70
+ * gnuplot failed). */
 int pl_fig_maps(const char *dir, const char *name, const char *title,
                 const struct pl_panel *p, size_t n, struct err *e);
 

@@ -1,8 +1,8 @@
 /* tui_color.c - heat levels and the viridis ramp in xterm-256 colours.
- * Viridis: the perceptually uniform matplotlib colour map (van der Walt and
- * Smith, 2015), here its ten-stop sampling, linearly interpolated. */
+ * Viridis is formats/palette.h's, the same stops the figures use. */
 #include <math.h>
 
+#include "palette.h"
 #include "tui_color.h"
 
 int tui_heat_level(double p, double pmax)
@@ -19,22 +19,8 @@ int tui_heat_level(double p, double pmax)
 
 void tui_heat_rgb(int level, int rgb[3])
 {
-    static const int stop[10][3] = {
-        {0x44, 0x01, 0x54}, {0x48, 0x28, 0x78}, {0x3e, 0x49, 0x89},
-        {0x31, 0x68, 0x8e}, {0x26, 0x82, 0x8e}, {0x1f, 0x9e, 0x89},
-        {0x35, 0xb7, 0x79}, {0x6e, 0xce, 0x58}, {0xb5, 0xde, 0x2b},
-        {0xfd, 0xe7, 0x25},
-    };
     double t = level <= 1 ? 0.0 : (double)(level - 1) / (TUI_HEAT_N - 2);
-    if (t > 1)
-        t = 1;
-    double x = t * 9;
-    int i = (int)x;
-    if (i > 8)
-        i = 8;
-    double f = x - i;
-    for (int c = 0; c < 3; c++)
-        rgb[c] = (int)lround(stop[i][c] + f * (stop[i + 1][c] - stop[i][c]));
+    fmt_viridis_rgb(t, rgb);
 }
 
 static long dist2(const int a[3], const int b[3])

@@ -10,5 +10,5 @@ diff with.csv without.csv | grep '^[<>]' | grep -v '^[<>] ## seat-material ' && 
 # a figure that cannot be written is an output error, and no file is made
 seat-material --data foam.csv --png no-such-dir/fig.png > x.csv 2> err
 [ $? = 73 ] || { cat err; exit 1; }
-grep -q 'no-such-dir/fig.png: cannot create' err || { cat err; exit 1; }
+grep -q 'cannot create.*no-such-dir/fig.png' err || { cat err; exit 1; }
 exit 0
