@@ -38,16 +38,35 @@ static void in_dir(char *buf, const struct fmt_gp *g, const char *file,
     snprintf(buf, GP_PATH_LEN, "%s/%s%s", g->dir, file, ext);
 }
 
+/* A quote is not doubled inside the quotes: gnuplot 5.4's scanner ends a
+ * string early at a doubled quote that begins it or follows another one
+ * ('''a' and 'a''''b' are errors).  Nor is it written as "'": the macro
+ * expander counts that quote as one more single quote and expands @NAME
+ * in the text after it.  It is sprintf('%c',39), joined on with the '.'
+ * operator (o'neil is 'o'.sprintf('%c',39).'neil'), so every quote on
+ * the line belongs to a pair and the text stays inside single quotes. */
 void fmt_gp_str(FILE *script, const char *s)
 {
-    fputc('\'', script);
+    int open = 0, first = 1;
     for (; s && *s; s++) {
         unsigned char c = (unsigned char)*s;
-        if (c == '\'')
-            fputc('\'', script);
+        if (c == '\'') {
+            if (open)
+                fputc('\'', script);
+            fputs(first ? "sprintf('%c',39)" : ".sprintf('%c',39)", script);
+            open = first = 0;
+            continue;
+        }
+        if (!open)
+            fputs(first ? "'" : ".'", script);
+        open = 1;
+        first = 0;
         fputc(c < 0x20 || c == 0x7f ? ' ' : c, script);
     }
-    fputc('\'', script);
+    if (open)
+        fputc('\'', script);
+    if (first)
+        fputs("''", script);
 }
 
 /* The viridis stops, zero (no pressure) white like the TUI's blank. */
@@ -132,12 +151,13 @@ int fmt_gp_data_close(FILE *f, struct err *e)
     return 0;
 }
 
-/* The last line in the log that gnuplot wrote about the script
- * ("NAME.gp" line N: ...), or its last non-blank line; "" if none. */
+/* What gnuplot said about the script ("NAME.gp" line N: ...): its first
+ * and its last such line, else its last non-blank line; "" if nothing.
+ * Returns 1 if it said anything about the script. */
 static int log_message(const struct fmt_gp *g, char *msg, size_t size)
 {
-    char path[GP_PATH_LEN], line[512], about[FMT_GP_NAME_LEN + 8];
-    int about_script = 0;
+    char path[GP_PATH_LEN], line[256], first[256] = "", last[256] = "";
+    char about[FMT_GP_NAME_LEN + 8];
     in_dir(path, g, GP_LOG, "");
     snprintf(about, sizeof about, "\"%s.gp\"", g->name);
     msg[0] = '\0';
@@ -147,13 +167,20 @@ static int log_message(const struct fmt_gp *g, char *msg, size_t size)
     while (fgets(line, sizeof line, f)) {
         line[strcspn(line, "\r\n")] = '\0';
         const char *s = line + strspn(line, " \t");
-        int ours = strncmp(s, about, strlen(about)) == 0;
-        if (ours || (*s && !about_script))
+        if (strncmp(s, about, strlen(about)) == 0) {
+            if (!first[0])
+                snprintf(first, sizeof first, "%s", s);
+            snprintf(last, sizeof last, "%s", s);
+        } else if (*s && !first[0]) {
             snprintf(msg, size, "%s", s);
-        about_script |= ours;
+        }
     }
     fclose(f);
-    return about_script;
+    if (!first[0])
+        return 0;
+    snprintf(msg, size, "%s%s%s", first, strcmp(first, last) ? "; " : "",
+             strcmp(first, last) ? last : "");
+    return 1;
 }
 
 /* Run gnuplot -d NAME.gp in the folder; 0 when it exits 0 and says

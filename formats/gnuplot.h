@@ -5,10 +5,12 @@
  *
  * Nothing from data, options or the environment reaches gnuplot as code:
  *  - text (titles, case ids, posture names, legend labels) goes into the
- *    script only through fmt_gp_str: a single-quoted gnuplot string, in
- *    which gnuplot expands no backquote, macro or escape; a quote is
- *    doubled, and control characters (a newline, a tab, ...) are replaced
- *    by a space, so a string is always one line;
+ *    script only through fmt_gp_str: single-quoted gnuplot strings, in
+ *    which gnuplot expands no backquote, macro or escape; a quote in the
+ *    text becomes sprintf('%c',39) joined on with gnuplot's '.' operator
+ *    (o'neil is 'o'.sprintf('%c',39).'neil'; doubling it or writing "'"
+ *    is not safe in gnuplot 5.4, see gnuplot.c), and control characters
+ *    (a newline, a tab, ...) become spaces, so a string is one line;
  *  - no file name from the user or the environment reaches gnuplot.  The
  *    folder is made by mkdtemp (mode 0700) under $TMPDIR (else /tmp) and
  *    is gnuplot's working directory; the script NAME.gp, the figure
@@ -67,7 +69,9 @@ int fmt_gp_data(struct fmt_gp *g, const char *file, FILE **f, struct err *e);
 /* Close a data file; ERR_IO if anything written to it was lost. */
 int fmt_gp_data_close(FILE *f, struct err *e);
 
-/* Write s (NULL: empty) to the script as a single-quoted gnuplot string. */
+/* Write s (NULL: empty) to the script as a gnuplot string expression of
+ * single-quoted strings (above); every place that takes a string takes
+ * it (titles, labels, plot titles). */
 void fmt_gp_str(FILE *script, const char *s);
 
 /* Run gnuplot on the script and put its figure at png_path.  ERR_CANTCREAT
