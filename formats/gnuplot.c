@@ -178,8 +178,10 @@ static int log_message(const struct fmt_gp *g, char *msg, size_t size)
     fclose(f);
     if (!first[0])
         return 0;
-    snprintf(msg, size, "%s%s%s", first, strcmp(first, last) ? "; " : "",
-             strcmp(first, last) ? last : "");
+    int both = strcmp(first, last) != 0;
+    if (snprintf(msg, size, "%s%s%s", first, both ? "; " : "",
+                 both ? last : "") >= (int)size)
+        msg[size - 1] = '\0'; /* cut: the start says most */
     return 1;
 }
 

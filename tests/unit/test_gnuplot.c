@@ -26,7 +26,8 @@ static size_t put_chunk(unsigned char *at, const char *type,
     at[2] = (unsigned char)(len >> 8);
     at[3] = (unsigned char)len;
     memcpy(at + 4, type, 4);
-    memcpy(at + 8, data, len);
+    if (len > 0)
+        memcpy(at + 8, data, len);
     uLong crc = crc32(crc32(0L, Z_NULL, 0), at + 4, len + 4);
     for (int i = 0; i < 4; i++)
         at[8 + len + i] = (unsigned char)(crc >> (24 - 8 * i));
