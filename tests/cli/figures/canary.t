@@ -36,6 +36,13 @@ for s in "\`touch $SEAT_CANARY\`" "system(\"touch $SEAT_CANARY\")" \
     png_ok "$m.png" || fail "seat-material $i: not a complete PNG"
     [ -e "$SEAT_CANARY" ] && fail "string $i ran a command: $s"
 done
+# a newline in the --png name (once a 0-byte PNG): that very name
+seat-map --png "new${nl}line.png" -i "$TOP/tests/cli/map/ellipses.csv" 2>err ||
+    fail "newline name: $(cat err)"
+png_ok "new${nl}line.png" || fail "newline name: not a complete PNG"
+seat-material --data "m'.csv" --png "mat${nl}\`touch \$SEAT_CANARY\`.png" > /dev/null 2>err ||
+    fail "seat-material newline name: $(cat err)"
+png_ok "mat${nl}\`touch \$SEAT_CANARY\`.png" || fail "seat-material newline name"
 # the exact names asked for, and nothing else (no temporaries)
 [ -f "no'neil.png" ] && [ -f "n'.png" ] && [ -f "ntrailing\\.png" ] &&
     [ -f "n@x \`touch \$SEAT_CANARY\`.png" ] ||
