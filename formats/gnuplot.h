@@ -20,7 +20,8 @@
  *    its output to a log in the folder;
  *  - the PNG it writes is read back and checked (fmt_png_check), then
  *    written through atomic.h beside the final name and renamed into
- *    place: never a truncated or empty figure under the final name.
+ *    place: never a truncated or empty figure under the final name
+ *    (png_check.h).
  *
  * The script fmt_gp_open starts sets the pngcairo terminal (noenhanced:
  * text is drawn as given), the output NAME.png and the viridis palette of
@@ -89,11 +90,5 @@ int fmt_gp_keep(const struct fmt_gp *g, const char *dir, struct err *e);
 
 /* Remove the folder and everything in it.  Safe on a closed one. */
 void fmt_gp_close(struct fmt_gp *g);
-
-/* 0 if png[0..n) is a complete PNG: the signature, then chunks whose
- * lengths stay inside the buffer and whose CRCs (zlib's crc32) match,
- * IHDR first, and IEND ending exactly at n.  Else ERR_IO saying what is
- * wrong (e.g. "no IEND chunk: truncated after 106496 bytes"). */
-int fmt_png_check(const unsigned char *png, size_t n, struct err *e);
 
 #endif

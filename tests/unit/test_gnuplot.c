@@ -15,6 +15,7 @@
 #include "check.h"
 #include "gnuplot.h"
 #include "palette.h"
+#include "png_check.h"
 
 static char work[] = "/tmp/test_gnuplot-XXXXXX";
 
