@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ansur2.h"
 #include "table.h"
 
 #define PATH_LEN 1024
@@ -241,6 +242,7 @@ static int load_bodies(const char *dir, struct seg_model *m, struct err *e)
         rc = bad_row(t, SEG_MAX_BODIES, e, "more than %s bodies", "16");
     for (size_t r = 0; r < t->n_rows && rc == 0; r++) {
         struct seg_body *b = &m->bodies[r];
+        seg_body_unmeasured(b);
         rc = text(t, r, "name", b->name, sizeof b->name, e);
         if (rc == 0)
             rc = num(t, r, "stature_m", 0, BD_STATURE_MAX_M, &b->stature_m,
@@ -348,6 +350,8 @@ int fmt_seg_model_load(const char *dir, struct seg_model *out, struct err *e)
         rc = load_splits(dir, &m, e);
     if (rc == 0)
         rc = seg_model_prepare(&m, e);
+    if (rc == 0) /* female-p05 ... from the survey (datasets/ansur2) */
+        rc = fmt_ansur2_bodies_add(dir, &m, FMT_ANSUR2_NAMED_BODIES, e);
     if (rc == 0)
         *out = m;
     return rc;

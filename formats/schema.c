@@ -25,6 +25,10 @@ static const struct fmt_field case_fields[] = {
     F(struct seat_case, body,        "",       FMT_STR, 0),
     F(struct seat_case, waist_m,     "m",      FMT_DBL, 0),
     F(struct seat_case, chest_m,     "m",      FMT_DBL, 0),
+    F(struct seat_case, sitting_height_m,    "m", FMT_DBL, 0),
+    F(struct seat_case, hip_breadth_m,       "m", FMT_DBL, 0),
+    F(struct seat_case, buttock_popliteal_m, "m", FMT_DBL, 0),
+    F(struct seat_case, popliteal_height_m,  "m", FMT_DBL, 0),
 };
 const struct fmt_schema fmt_case_schema = {
     "case", case_fields, sizeof case_fields / sizeof case_fields[0]};

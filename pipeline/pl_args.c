@@ -22,6 +22,13 @@ const char pl_usage_run[] =
     "      --posture LIST     normal, erected, slouched (default normal)\n"
     "      --recline LIST     degrees, 90-180 (default 135)\n"
     "      --body LIST        bodies of datasets/bodies.csv (default paper)\n"
+    "                         or survey percentiles: female-p05, male-p50,\n"
+    "                         male-p95, ansur2:SEX:pP (e.g. ansur2:female:p25)\n"
+    "      --population ansur2[:female|:male]  one case per ANSUR II subject\n"
+    "                         instead of --body (body column ansur2:SEX:ID);\n"
+    "                         prints and draws the population summary\n"
+    "      --sample N, --seed S  N subjects drawn at random (seed S, default\n"
+    "                         1; the same seed gives the same sample)\n"
     "      --stature-m M, --mass-kg KG, --waist-m M, --chest-m M\n"
     "                         override that dimension of every body (\"custom\")\n"
     "      --tilt LIST        eq 32's a, the left side's share (default 0.5)\n"
@@ -116,6 +123,9 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         {"tilt", required_argument, NULL, OPT_CASE},
         {"friction", required_argument, NULL, OPT_CASE},
         {"seat", required_argument, NULL, OPT_CASE},
+        {"population", required_argument, NULL, OPT_CASE},
+        {"sample", required_argument, NULL, OPT_CASE},
+        {"seed", required_argument, NULL, OPT_CASE},
         {NULL, 0, NULL, 0},
     };
     int c, idx;

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "ansur2.h"
 #include "err.h"
 #include "segment.h"
 
@@ -28,5 +29,12 @@ int pl_sweep_opt(struct pl_sweep *sw, const char *opt, const char *val);
  * option for a malformed list or an unknown name. */
 int pl_sweep_build(const struct pl_sweep *sw, const struct seg_model *m,
                    struct seg_caseset *out, struct err *e);
+
+/* The population options among sw's (--population, --sample, --seed; the
+ * build above skips them) into *po.  ERR_USAGE for a malformed number or
+ * --population beside --body or a dimension override. */
+#define PL_SAMPLE_MAX 1000000UL
+int pl_sweep_population(const struct pl_sweep *sw,
+                        struct fmt_population_opts *po, struct err *e);
 
 #endif

@@ -45,6 +45,12 @@ struct seat_case {
     double chest_m;  /* chest circumference */
     double tilt;     /* eq 32's a, share to the left side; dimensionless */
     double friction; /* eq 11's u; dimensionless */
+    /* Measured dimensions of a survey body (ANSUR II); NaN: the model's
+     * proportions of stature (de Leva) instead.  docs/model.md. */
+    double sitting_height_m;    /* seat pan to vertex, sitting erect */
+    double hip_breadth_m;       /* hip breadth, sitting */
+    double buttock_popliteal_m; /* buttock to back of the knee: thigh */
+    double popliteal_height_m;  /* floor to underside of the knee: calf */
 };
 
 /* One body segment placed in the seat frame: the `segment` record. */

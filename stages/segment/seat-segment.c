@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ansur2.h"
 #include "body_data.h"
 #include "cli.h"
 #include "stage_io.h"
@@ -22,7 +23,15 @@ static const char usage[] =
     "  -r, --recline LIST   recline phi, deg, 90-180: 135, 100,170 or\n"
     "                       START:STOP:STEP inclusive (default 135)\n"
     "  -b, --body LIST      named bodies of datasets/bodies.csv (default\n"
-    "                       paper: 1.75 m, 85 kg, 32 in waist, 44 in chest)\n"
+    "                       paper: 1.75 m, 85 kg, 32 in waist, 44 in chest)\n"    "                       or survey percentile bodies (ANSUR II):\n"
+    "                       female-p05, male-p50, male-p95, ansur2:SEX:pP\n"
+    "                       (SEX female|male, P 0-100, e.g. ansur2:male:p25)\n"
+    "      --population ansur2[:female|:male]\n"
+    "                       one case per survey subject instead of --body\n"
+    "                       (body column ansur2:SEX:ID)\n"
+    "      --sample N       only N subjects of the population, chosen at\n"
+    "                       random (GSL mt19937) ...\n"
+    "      --seed S         ... seeded with S (default 1): reproducible\n"
     "      --stature-m M, --mass-kg KG, --waist-m M, --chest-m M\n"
     "                       override one dimension of every body (\"custom\")\n"
     "  -t, --tilt LIST      eq 32's a, share of the left side, 0-1 (0.5)\n"
@@ -53,11 +62,15 @@ int main(int argc, char **argv)
         {"friction", 1, NULL, 'f'}, {"seat", 1, NULL, 's'},
         {"input", 1, NULL, 'i'},    {"output", 1, NULL, 'o'},
         {"datasets", 1, NULL, 2},   {"help", 0, NULL, 'h'},
-        {"version", 0, NULL, 'V'},  {NULL, 0, NULL, 0}};
+        {"version", 0, NULL, 'V'},  {"population", 1, NULL, 3},
+        {"sample", 1, NULL, 4},     {"seed", 1, NULL, 5},
+        {NULL, 0, NULL, 0}};
     const char *copt[2 * 64], *in = NULL, *out = NULL, *dir = NULL;
     int nc = 0, c, li;
     static struct seg_model m;
     static struct seg_caseset set;
+    struct fmt_population_opts po = {NULL, 0, FMT_ANSUR2_SEED};
+    struct fmt_ansur2 pop = {NULL, 0};
     struct err e = ERR_INIT;
 
     cli_init(argv[0]);
@@ -68,6 +81,13 @@ int main(int argc, char **argv)
             return cli_close_stdout();
         } else if (c == 'V') {
             return cli_version();
+        } else if (c == 3) {
+            po.spec = optarg;
+        } else if (c == 4) {
+            po.sample_n = (size_t)cli_opt_long(optarg, "--sample", 1, 1000000);
+        } else if (c == 5) {
+            po.seed = (unsigned long)cli_opt_long(optarg, "--seed", 0,
+                                                  4294967295L);
         } else if (c == 'i' || c == 'o' || c == 2) {
             *(c == 'i' ? &in : c == 'o' ? &out : &dir) = optarg;
         } else if (c == '?' || nc >= 2 * 64 - 1) {
@@ -85,16 +105,34 @@ int main(int argc, char **argv)
     }
     if (optind < argc)
         cli_usage_error("unexpected argument '%s'", argv[optind]);
-    if (in != NULL && nc > 0)
+    if (in != NULL && (nc > 0 || po.spec || po.sample_n))
         cli_usage_error("case options and -i exclude each other");
+    for (int k = 0; po.spec && k < nc; k += 2)
+        if (fmt_population_excludes(copt[k]))
+            cli_usage_error("--%s and --population exclude each other",
+                            copt[k]);
     if (fmt_seg_model_load(dir ? dir : cli_datasets_dir(), &m, &e) != 0)
         return cli_report(&e);
     if (in == NULL) {
         if (seg_caseset_default(&set, &m, &e) != 0)
             return cli_report(&e);
-        for (int k = 0; k < nc; k += 2)
+        for (int k = 0; k < nc; k += 2) {
+            if (strcmp(copt[k], "body") == 0 &&
+                fmt_ansur2_bodies_add(dir ? dir : cli_datasets_dir(), &m,
+                                      copt[k + 1], &e) != 0) {
+                if (e.code == ERR_USAGE)
+                    cli_usage_error("%s", e.msg);
+                return cli_report(&e);
+            }
             if (seg_caseset_parse(&set, &m, copt[k], copt[k + 1], &e) != 0)
                 cli_usage_error("%s", e.msg);
+        }
+        if (fmt_population_apply(dir ? dir : cli_datasets_dir(), &po, &set,
+                                 &pop, &e) != 0) {
+            if (e.code == ERR_USAGE)
+                cli_usage_error("%s", e.msg);
+            return cli_report(&e);
+        }
     }
     struct segment_run r = {&m, dir ? dir : cli_datasets_dir(), cli_report_cb,
                             NULL, 0, 0};
@@ -109,6 +147,7 @@ int main(int argc, char **argv)
                 : segment_run_caseset(&r, &set, io.wr, &e);
     if (fmt_stage_close(&io, rc == 0, rc == 0 ? &e : NULL) != 0 && rc == 0)
         rc = e.code;
+    fmt_ansur2_free(&pop);
     if (rc != 0)
         return cli_report(&e);
     rc = cli_close_stdout();

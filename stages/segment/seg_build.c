@@ -140,6 +140,45 @@ static void head_contact(const struct seg_model *m,
     h->lateral_m = m->lateral_frac[SEG_HEAD - 1] * c->chest_m;
 }
 
+/* A measured dimension of the case (NaN or 0: not measured). */
+static int measured(double v)
+{
+    return v > 0;
+}
+
+/* The stature the upper body is drawn for.  A body of proportions: its
+ * stature.  A measured sitting height SH: the base line (x_lo..x_hi of the
+ * curve), the lumbar's height above the pan and the head, all scaled by
+ * stature, add up to f x stature; the upper body is drawn for SH / f, so
+ * that their sum is SH (docs/model.md, "Measured bodies"). */
+static double upper_stature_m(const struct seg_model *m,
+                              const struct seg_posture *p,
+                              const struct seat_case *c)
+{
+    if (!measured(c->sitting_height_m))
+        return c->stature_m;
+    double f = p->lumbar_v_frac +
+               (p->x_hi_cm - p->x_lo_cm) * UNIT_M_PER_CM / p->ref_stature_m +
+               m->len_frac[SEG_HEAD - 1];
+    return c->sitting_height_m / f;
+}
+
+/* Thigh and calf: the buttock-popliteal length and the popliteal height
+ * where measured, else de Leva's fractions of stature. */
+static double thigh_m(const struct seg_model *m, const struct seat_case *c)
+{
+    return measured(c->buttock_popliteal_m)
+               ? c->buttock_popliteal_m
+               : m->len_frac[SEG_THIGH - 1] * c->stature_m;
+}
+
+static double calf_m(const struct seg_model *m, const struct seat_case *c)
+{
+    return measured(c->popliteal_height_m)
+               ? c->popliteal_height_m
+               : m->len_frac[SEG_CALF - 1] * c->stature_m;
+}
+
 static void place_lower_body(const struct seg_model *m,
                              const struct seg_posture *p,
                              const struct seat_case *c,
@@ -151,8 +190,8 @@ static void place_lower_body(const struct seg_model *m,
     double dp = seg_dir(&o[SEG_LUMBAR - 1]) - th4; /* theta4 = lumbar - pelvis */
     double lp = m->len_frac[SEG_PELVIS - 1] * H;
     struct pt hip = {l5.x - lp * cos(dp), l5.z - lp * sin(dp)};
-    struct pt knee = {hip.x + m->len_frac[SEG_THIGH - 1] * H, hip.z};
-    struct pt ankle = {knee.x, knee.z - m->len_frac[SEG_CALF - 1] * H};
+    struct pt knee = {hip.x + thigh_m(m, c), hip.z};
+    struct pt ankle = {knee.x, knee.z - calf_m(m, c)};
     struct pt toe = {ankle.x + m->len_frac[SEG_FEET - 1] * H, ankle.z};
     set_seg(&o[SEG_PELVIS - 1], SEG_PELVIS, hip, l5);
     set_seg(&o[SEG_THIGH - 1], SEG_THIGH, knee, hip);
@@ -192,8 +231,9 @@ int seg_build(const struct seg_model *m, const struct seat_surface *s,
         s = &m->seat;
     double phi = c->recline_deg * UNIT_RAD_PER_DEG;
     struct frame f = {cos(phi), sin(phi), sin(phi), -cos(phi)};
-    double k = c->stature_m / p->ref_stature_m * UNIT_M_PER_CM; /* m per cm */
-    double v_lo = p->lumbar_v_frac * c->stature_m;
+    double H_up = upper_stature_m(m, p, c);
+    double k = H_up / p->ref_stature_m * UNIT_M_PER_CM; /* m per cm */
+    double v_lo = p->lumbar_v_frac * H_up;
     double w0 = spine_w0(s, g, v_lo, p->x_lo_cm, k);
     struct seat_segment o[SEAT_N_SEG];
 
@@ -206,7 +246,7 @@ int seg_build(const struct seg_model *m, const struct seat_surface *s,
         spine_contact(m, s, c, p, v_lo, k, i, &o[SEG_LUMBAR - 1 + i]);
     }
     double dc = seg_dir(&o[SEG_CERVICAL - 1]);
-    double lh = m->len_frac[SEG_HEAD - 1] * c->stature_m;
+    double lh = m->len_frac[SEG_HEAD - 1] * H_up;
     struct pt top = {j[SEG_N_SPINE].x + lh * cos(dc),
                      j[SEG_N_SPINE].z + lh * sin(dc)};
     set_seg(&o[SEG_HEAD - 1], SEG_HEAD, j[SEG_N_SPINE], top);

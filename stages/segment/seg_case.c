@@ -24,6 +24,21 @@ const struct seg_body *seg_body_find(const struct seg_model *m,
     return NULL;
 }
 
+void seg_body_unmeasured(struct seg_body *b)
+{
+    b->sitting_height_m = b->hip_breadth_m = NAN;
+    b->buttock_popliteal_m = b->popliteal_height_m = NAN;
+}
+
+/* A measured dimension: NaN or 0 is "not measured"; else in (0, hi]. */
+static int measured_check(double v, const char *name, double hi,
+                          struct err *e)
+{
+    if (isnan(v) || v == 0 || (v > 0 && v <= hi))
+        return 0;
+    return err_set(e, ERR_DATA, "%s %g is outside (0, %g]", name, v, hi);
+}
+
 static int missing(struct err *e, const char *name)
 {
     return err_set(e, ERR_DATA, "%s is missing", name);
@@ -69,5 +84,16 @@ int seg_case_check(const struct seg_model *m, const struct seat_case *c,
     if (!in_range(c->friction, 0, SEG_FRICTION_MAX))
         return err_set(e, ERR_DATA, "friction %g is outside [0, %g]",
                        c->friction, SEG_FRICTION_MAX);
-    return 0;
+    int rc = measured_check(c->sitting_height_m, "sitting_height_m",
+                            c->stature_m, e);
+    if (rc == 0)
+        rc = measured_check(c->hip_breadth_m, "hip_breadth_m",
+                            SEG_GIRTH_MAX_M, e);
+    if (rc == 0)
+        rc = measured_check(c->buttock_popliteal_m, "buttock_popliteal_m",
+                            c->stature_m, e);
+    if (rc == 0)
+        rc = measured_check(c->popliteal_height_m, "popliteal_height_m",
+                            c->stature_m, e);
+    return rc;
 }

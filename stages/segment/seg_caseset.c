@@ -23,9 +23,20 @@ static size_t n_reclines(const struct seg_caseset *s)
            1;
 }
 
+/* The body axis: the population when there is one, else the list. */
+static size_t n_bodies(const struct seg_caseset *s)
+{
+    return s->n_population > 0 ? s->n_population : s->n_bodies;
+}
+
+static const struct seg_body *body_at(const struct seg_caseset *s, size_t i)
+{
+    return s->n_population > 0 ? &s->population[i] : &s->bodies[i];
+}
+
 size_t seg_caseset_count(const struct seg_caseset *s)
 {
-    return s->n_bodies * s->n_postures * n_reclines(s) * s->n_tilts *
+    return n_bodies(s) * s->n_postures * n_reclines(s) * s->n_tilts *
            s->n_frictions * s->n_seats;
 }
 
@@ -44,7 +55,7 @@ void seg_caseset_get(const struct seg_caseset *s, size_t i,
     k /= nr;
     size_t ip = k % s->n_postures;
     size_t ib = k / s->n_postures;
-    const struct seg_body *b = &s->bodies[ib];
+    const struct seg_body *b = body_at(s, ib);
     struct seat_case c;
     memset(&c, 0, sizeof c);
     snprintf(c.id, sizeof c.id, "c%06zu", i + 1);
@@ -58,6 +69,10 @@ void seg_caseset_get(const struct seg_caseset *s, size_t i,
     c.mass_kg = b->mass_kg;
     c.waist_m = b->waist_m;
     c.chest_m = b->chest_m;
+    c.sitting_height_m = b->sitting_height_m;
+    c.hip_breadth_m = b->hip_breadth_m;
+    c.buttock_popliteal_m = b->buttock_popliteal_m;
+    c.popliteal_height_m = b->popliteal_height_m;
     c.tilt = s->tilts[it];
     c.friction = s->frictions[ifr];
     *out = c;

@@ -183,8 +183,10 @@ static int parse_dimension(struct seg_caseset *s, const char *opt,
                        hi);
     for (size_t i = 0; i < s->n_bodies; i++) {
         struct seg_body *b = &s->bodies[i];
-        if (strcmp(opt, "stature-m") == 0)
+        if (strcmp(opt, "stature-m") == 0) {
             b->stature_m = v;
+            seg_body_unmeasured(b); /* its lengths no longer fit */
+        }
         else if (strcmp(opt, "mass-kg") == 0)
             b->mass_kg = v;
         else if (strcmp(opt, "waist-m") == 0)

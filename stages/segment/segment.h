@@ -60,11 +60,19 @@ struct seg_posture {
     struct seg_geom geom;   /* filled by seg_model_prepare */
 };
 
-/* A named body (datasets/bodies.csv). */
+/* A named body (datasets/bodies.csv), a survey percentile body or a
+ * survey subject (formats/ansur2.h).  The measured dimensions are NaN for
+ * a body of proportions (the paper's subject): seg_build then takes de
+ * Leva's fractions of stature, as before. */
 struct seg_body {
     char name[SEAT_NAME_LEN];
     double stature_m, mass_kg, waist_m, chest_m;
+    double sitting_height_m, hip_breadth_m, buttock_popliteal_m,
+        popliteal_height_m;
 };
+
+/* Mark b's measured dimensions missing (NaN): a body of proportions. */
+void seg_body_unmeasured(struct seg_body *b);
 
 /* Everything seg_build needs; filled by fmt_seg_model_load.  The
  * implementation may keep derived, per-posture tables in `derived`. */
@@ -155,6 +163,11 @@ struct seg_caseset {
      * range above. */
     double reclines[SEG_MAX_LIST];
     size_t n_reclines;
+    /* A population (seat-segment --population): when n_population > 0 the
+     * body axis is population[0 .. n_population) instead of bodies[] (not
+     * owned; it must outlive the set). */
+    const struct seg_body *population;
+    size_t n_population;
 };
 size_t seg_caseset_count(const struct seg_caseset *set);
 void seg_caseset_get(const struct seg_caseset *set, size_t i,

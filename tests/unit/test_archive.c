@@ -302,6 +302,8 @@ static void test_struct_path(void)
                               0.02, 3000, 1e5, 2e5, 0};
     struct seat_case c = {"c7", "normal", "", "eco", 120, 1.75, 85, NAN, NAN,
                           0.5, 0.3};
+    c.sitting_height_m = c.hip_breadth_m = NAN; /* not measured */
+    c.buttock_popliteal_m = c.popliteal_height_m = NAN;
     /* via text */
     char text[4096];
     FILE *f = fmemopen(text, sizeof text, "w");
@@ -332,7 +334,7 @@ static void test_struct_path(void)
     CHECK(archive_to_text(path_in("b.h5"), b, sizeof b, &e) == 0);
     CHECK(strcmp(a, b) == 0);
     /* NaN is missing: an empty field; the empty body string too */
-    CHECK(strstr(b, "case,c7,normal,120,1.75,85,0.5,0.3,eco,,,\n") != NULL);
+    CHECK(strstr(b, "case,c7,normal,120,1.75,85,0.5,0.3,eco,,,,,,,\n") != NULL);
     CHECK(strstr(b, ",L,") != NULL);
 }
 
