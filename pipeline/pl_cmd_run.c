@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "pl_cmd.h"
 #include "pl_pipes.h"
+#include "pl_population.h"
 #include "pl_progress.h"
 #include "pl_run.h"
 #include "pl_sensor.h"
@@ -56,6 +57,38 @@ static int compare_case(void *vc, const struct pl_result *r, struct err *e)
     return pl_sensor_compare(c->ar, c->sn, r, c->roi, &m, e);
 }
 
+/* The population of a --population run (its subjects must outlive the
+ * run) and its summary. */
+static struct fmt_ansur2 pop_bodies;
+static struct pl_pop pop_sum;
+
+/* Survey percentile bodies named by --body join the model's bodies. */
+static int sweep_bodies(const struct pl_opts *o, struct pl_setup *s,
+                        struct err *e)
+{
+    for (int i = 0; i + 1 < o->sweep.argc; i += 2)
+        if (strcmp(o->sweep.argv[i], "body") == 0 &&
+            fmt_ansur2_bodies_add(s->datasets, &s->seg, o->sweep.argv[i + 1],
+                                  e) != 0)
+            return e->code;
+    return 0;
+}
+
+/* --population [--sample N --seed S]: the subjects become the body axis. */
+static int sweep_population(const struct pl_opts *o, struct pl_setup *s,
+                            struct seg_caseset *set, struct err *e)
+{
+    struct fmt_population_opts po;
+    char path[PL_PATH_LEN + 32];
+    if (pl_sweep_population(&o->sweep, &po, e) != 0 ||
+        fmt_population_apply(s->datasets, &po, set, &pop_bodies, e) != 0)
+        return e->code;
+    snprintf(path, sizeof path, "%s/%s", s->datasets, FMT_ANSUR2_FILE);
+    if (po.spec)
+        pl_setup_input(s, path);
+    return 0;
+}
+
 static int open_source(struct pl_opts *o, struct pl_setup *s,
                        struct pl_source *src, struct err *e)
 {
@@ -65,14 +98,29 @@ static int open_source(struct pl_opts *o, struct pl_setup *s,
         if (strcmp(o->in_path, "-") != 0)
             pl_setup_input(s, o->in_path);
     } else {
-        struct seg_caseset set;
-        if (pl_sweep_build(&o->sweep, &s->seg, &set, e) != 0)
+        static struct seg_caseset set;
+        if (sweep_bodies(o, s, e) != 0 ||
+            pl_sweep_build(&o->sweep, &s->seg, &set, e) != 0 ||
+            sweep_population(o, s, &set, e) != 0)
             return e->code;
         pl_source_sweep(src, &set);
+        if (set.n_population > 0)
+            pl_pop_init(&pop_sum, &set);
     }
     if (o->shard_n && pl_source_shard(src, o->shard_k, o->shard_n, e) != 0)
         return e->code;
     return 0;
+}
+
+/* After the archive is committed: the summary on stdout and its figure. */
+static int population_report(const struct pl_opts *o, struct err *e)
+{
+    char png[PL_PATH_LEN + 32];
+    pl_pop_png_path(o->out_path, o->figures, png, sizeof png);
+    int rc = pl_pop_report(&pop_sum, stdout, png, e);
+    pl_pop_free(&pop_sum);
+    fmt_ansur2_free(&pop_bodies);
+    return rc;
 }
 
 int pl_cmd_run(struct pl_opts *o)
@@ -131,6 +179,12 @@ int pl_cmd_run(struct pl_opts *o)
         ro.on_case = compare_case;
         ro.on_case_ctx = &cc;
     }
+    if (pop_sum.n_postures > 0) { /* a population: keep its summary */
+        pop_sum.next = ro.on_case;
+        pop_sum.next_ctx = ro.on_case_ctx;
+        ro.on_case = pl_pop_on_case;
+        ro.on_case_ctx = &pop_sum;
+    }
     size_t n = pl_source_count(&src);
     ro.n_workers = o->jobs ? o->jobs : pl_default_workers(n ? n : SIZE_MAX);
     ro.progress = o->progress;
@@ -146,8 +200,12 @@ int pl_cmd_run(struct pl_opts *o)
         fprintf(stderr, "%s: no archive written\n", cli_prog());
         return cli_report(&e);
     }
+    if (pop_sum.n_postures > 0 && population_report(o, &e) != 0)
+        rc = cli_report(&e);
     if (o->stats)
         pl_stats_print(st.n_cases, pl_now_s() - t0);
+    if (rc != 0)
+        return rc;
     if (st.n_failed) {
         fprintf(stderr, "%s: %zu of %zu cases failed (error records in %s)\n",
                 cli_prog(), st.n_failed, st.n_cases, o->out_path);

@@ -51,4 +51,8 @@ int pl_fig_sweep(const char *dir, const char *name,
 void pl_ascii_map(FILE *f, const char *title, const struct map_grid *g,
                   const float *cells_Pa, size_t cols, size_t rows);
 
+/* Run gnuplot on the script at path script (written by the caller; data in
+ * files beside it).  ERR_INTERNAL if gnuplot fails. */
+int pl_fig_run_script(const char *script, struct err *e);
+
 #endif
