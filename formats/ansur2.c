@@ -241,8 +241,32 @@ int fmt_ansur2_body_name(const char *name, unsigned *sex, double *pct)
     return 0;
 }
 
-/* Add body `name` (a survey percentile name) to m, loading the survey's
- * subjects of that sex into *cache[sex - 1] once. */
+/* The survey read once, its women into cache[0] and its men into cache[1]. */
+static int split_by_sex(const char *dir, struct fmt_ansur2 cache[2],
+                        struct err *e)
+{
+    struct fmt_ansur2 all = {NULL, 0};
+    int rc = fmt_ansur2_load(dir, FMT_SEX_ANY, &all, e);
+    if (rc != 0)
+        return rc;
+    for (int k = 0; k < 2; k++) {
+        const char *pre = k == 0 ? "ansur2:female:" : "ansur2:male:";
+        cache[k].subject = malloc((all.n ? all.n : 1) * sizeof *all.subject);
+        cache[k].n = 0;
+        if (cache[k].subject == NULL) {
+            fmt_ansur2_free(&all);
+            return err_set(e, ERR_NOMEM, "out of memory");
+        }
+        for (size_t i = 0; i < all.n; i++)
+            if (strncmp(all.subject[i].name, pre, strlen(pre)) == 0)
+                cache[k].subject[cache[k].n++] = all.subject[i];
+    }
+    fmt_ansur2_free(&all);
+    return 0;
+}
+
+/* Add body `name` (a survey percentile name) to m, reading the survey
+ * into cache once. */
 static int add_one(const char *dir, struct seg_model *m, const char *name,
                    struct fmt_ansur2 cache[2], struct err *e)
 {
@@ -258,7 +282,7 @@ static int add_one(const char *dir, struct seg_model *m, const char *name,
         return err_set(e, ERR_USAGE, "--body: more than %d bodies",
                        SEG_MAX_BODIES);
     struct fmt_ansur2 *s = &cache[sex - 1];
-    if (s->subject == NULL && (rc = fmt_ansur2_load(dir, sex, s, e)) != 0)
+    if (cache[0].subject == NULL && (rc = split_by_sex(dir, cache, e)) != 0)
         return rc;
     if ((rc = fmt_ansur2_percentile(s, pct, name, &m->bodies[m->n_bodies],
                                     e)) != 0)
