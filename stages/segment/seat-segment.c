@@ -48,9 +48,9 @@ static const char usage[] =
     "posture, recline_deg, stature_m, mass_kg, tilt, friction, seat, body,\n"
     "waist_m, chest_m; a survey body's sitting_height_m, hip_breadth_m,\n"
     "buttock_popliteal_m, popliteal_height_m) and its nine `segment`\n"
-    "records (case, seg, mass_kg,\n"
-    "length_m, x0_m, z0_m, x1_m, z1_m, joint_deg, com_m, contact,\n"
-    "contact_m, contact_v_m, radius_v_m, radius_h_m, lateral_m, name).\n"
+    "records (case, seg, mass_kg, length_m, x0_m, z0_m, x1_m, z1_m,\n"
+    "joint_deg, com_m, contact, contact_m, contact_v_m, radius_v_m,\n"
+    "radius_h_m, lateral_m, name).\n"
     "Exit status: 0 ok, 64 usage, 65 bad data or a refused case (an\n"
     "`error` record), 66 no input, 70 internal, 73/74 output error.\n";
 
