@@ -369,6 +369,11 @@ int fmt_population_apply(const char *dir, const struct fmt_population_opts *o,
                                    e);
     if (rc != 0)
         return rc;
+    if (pop->n == 0) {
+        fmt_ansur2_free(pop);
+        return err_set(e, ERR_DATA, "%s/%s: no subjects for --population %s",
+                       dir, FMT_ANSUR2_FILE, o->spec);
+    }
     set->population = pop->subject;
     set->n_population = pop->n;
     return 0;

@@ -209,6 +209,14 @@ static void set_case(const struct opts *o, struct tui *t)
     c->mass_kg = isnan(o->mass_kg) ? b->mass_kg : o->mass_kg;
     c->waist_m = isnan(o->waist_m) ? b->waist_m : o->waist_m;
     c->chest_m = isnan(o->chest_m) ? b->chest_m : o->chest_m;
+    c->sitting_height_m = c->hip_breadth_m = NAN; /* a survey body's */
+    c->buttock_popliteal_m = c->popliteal_height_m = NAN;
+    if (isnan(o->stature_m)) { /* measured lengths fit only its stature */
+        c->sitting_height_m = b->sitting_height_m;
+        c->hip_breadth_m = b->hip_breadth_m;
+        c->buttock_popliteal_m = b->buttock_popliteal_m;
+        c->popliteal_height_m = b->popliteal_height_m;
+    }
     if (!isnan(o->stature_m) || !isnan(o->mass_kg) || !isnan(o->waist_m) ||
         !isnan(o->chest_m))
         snprintf(c->body, sizeof c->body, "custom");

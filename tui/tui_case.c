@@ -64,6 +64,10 @@ static void set_body(struct tui *t, size_t i)
     t->c.mass_kg = b->mass_kg;
     t->c.waist_m = b->waist_m;
     t->c.chest_m = b->chest_m;
+    t->c.sitting_height_m = b->sitting_height_m; /* NaN: proportions */
+    t->c.hip_breadth_m = b->hip_breadth_m;
+    t->c.buttock_popliteal_m = b->buttock_popliteal_m;
+    t->c.popliteal_height_m = b->popliteal_height_m;
 }
 
 static int goto_frame(struct tui *t, long index)

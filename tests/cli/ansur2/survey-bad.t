@@ -14,6 +14,12 @@ bad '5s/^10037,female,1560,/10037,female,15x0,/' "ansur2.csv:5: column 'stature'
 bad '6s/,female,/,f\xe9male,/' "ansur2.csv:6: column 'sex': byte 0xe9 is not ASCII"
 bad '7s/,female,/,other,/' "ansur2.csv:7: column 'sex': not female or male"
 bad '8s/^\([0-9]*\),female,[0-9]*,/\1,female,,/' "ansur2.csv:8: column 'stature': missing value"
+# no men: the male percentile bodies cannot be computed
+rm -rf d; cp -R "$SEAT_DATASETS" d
+sed -i '/,male,/d' d/ansur2/ansur2.csv
+seat-segment --datasets d --population ansur2:male > out.csv 2> err.txt; st=$?
+[ $st = 65 ] && [ ! -s out.csv ] && grep -q "no survey subjects for 'male-p50'" err.txt ||
+    { echo "no men: status $st"; cat err.txt; exit 1; }
 # seat-pipeline says the same
 rm -rf d; cp -R "$SEAT_DATASETS" d
 sed -i '5s/^10037,female,1560,/10037,female,15x0,/' d/ansur2/ansur2.csv
