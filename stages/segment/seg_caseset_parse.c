@@ -186,8 +186,7 @@ static int parse_dimension(struct seg_caseset *s, const char *opt,
         if (strcmp(opt, "stature-m") == 0) {
             b->stature_m = v;
             seg_body_unmeasured(b); /* its lengths no longer fit */
-        }
-        else if (strcmp(opt, "mass-kg") == 0)
+        } else if (strcmp(opt, "mass-kg") == 0)
             b->mass_kg = v;
         else if (strcmp(opt, "waist-m") == 0)
             b->waist_m = v;
