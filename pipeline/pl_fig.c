@@ -343,9 +343,3 @@ void pl_ascii_map(FILE *f, const char *title, const struct map_grid *g,
     fprintf(f, "scale: ' '=0, '.'<=%.1f, '@'<=%.1f kPa\n\n",
             peak / 9 / UNIT_PA_PER_KPA, peak / UNIT_PA_PER_KPA);
 }
-
-/* For pl_population.c's figure (the lead moves it to formats/gnuplot.h). */
-int pl_fig_run_script(const char *script, struct err *e)
-{
-    return run_gnuplot(script, e);
-}

@@ -57,6 +57,5 @@ void pl_ascii_map(FILE *f, const char *title, const struct map_grid *g,
 
 /* Run gnuplot on the script at path script (written by the caller; data in
  * files beside it).  ERR_INTERNAL if gnuplot fails. */
-int pl_fig_run_script(const char *script, struct err *e);
 
 #endif

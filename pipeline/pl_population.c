@@ -11,6 +11,7 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include "ansur2.h"
+#include "gnuplot.h"
 #include "pl_fig.h"
 #include "units.h"
 
@@ -184,82 +185,43 @@ static void print_extremes(FILE *out, const struct pl_pop *p)
     }
 }
 
-/* A path as a gnuplot single-quoted string ('' is its only escape); -1 for
- * a control character, which no quoting makes safe in a script line. */
-static int gp_quoted(FILE *gp, const char *s)
-{
-    for (const char *t = s; *t; t++)
-        if ((unsigned char)*t < 0x20 || *t == 0x7f)
-            return -1;
-    fputc('\'', gp);
-    for (; *s; s++) {
-        if (*s == '\'')
-            fputc('\'', gp);
-        fputc(*s, gp);
-    }
-    fputc('\'', gp);
-    return 0;
-}
-
-static int write_script(const char *gpath, const char *png, const char *dat,
-                        size_t n_post, struct err *e)
+/* The figure's script: three panels of box plots against recline, one
+ * colour per posture; posture names come from the data file's column
+ * headers (columnheader), so no data string is in the script. */
+static void write_script(FILE *gp, size_t n_post)
 {
     static const char *const panel[POP_N_METRIC][2] = {
         {"Peak contact pressure", "peak pressure (kPa)"},
         {"Contact area (sum of the ellipses, both sides)",
          "contact area (cm^2)"},
         {"Load share: backrest normal load / body weight", "load share"}};
-    FILE *gp = fopen(gpath, "w");
-    if (gp == NULL)
-        return err_set(e, ERR_CANTCREAT, "%s: %s", gpath, strerror(errno));
-    fputs("# written by seat-pipeline --population; data in the .dat file\n"
-          "set terminal pngcairo size 900,1200 font 'Sans,11'\nset output ",
-          gp);
-    int bad = gp_quoted(gp, png);
-    fputs("\nset datafile missing 'nan'\n"
+    fputs("# written by seat-pipeline --population; data in population.dat\n"
+          "set datafile missing 'nan'\n"
           "set multiplot layout 3,1 title 'Population: distribution over "
           "the subjects (box 25-75 %, whiskers 5-95 %, line: median)' "
           "font ',13'\nset grid\nset key outside right top\n"
           "set tics out nomirror\nset offsets 4, 4, 0, 0\n"
           "set boxwidth 1.2 absolute\nset xlabel 'recline angle (degree)'\n",
           gp);
-    for (int k = 0; k < POP_N_METRIC && !bad; k++) {
+    for (int k = 0; k < POP_N_METRIC; k++) {
         int c0 = 2 + POP_N_Q * k; /* the metric's p5 column */
-        fprintf(gp, "set title '%s'\nset ylabel '%s'\nplot for [k=0:%zu] ",
-                panel[k][0], panel[k][1], n_post - 1);
-        bad = gp_quoted(gp, dat);
-        fprintf(gp, " index k using ($1+1.5*k):%d:%d:%d:%d with candlesticks "
-                "whiskerbars lw 1.5 lc k+1 title columnheader(1), "
-                "for [k=0:%zu] ", c0 + 1, c0, c0 + 4, c0 + 3, n_post - 1);
-        bad = bad || gp_quoted(gp, dat);
-        fprintf(gp, " index k using ($1+1.5*k):%d with linespoints lw 2 "
-                "pt 7 lc k+1 notitle\n", c0 + 2);
+        fprintf(gp, "set title '%s'\nset ylabel '%s'\nplot for [k=0:%zu] "
+                "'population.dat' index k using ($1+1.5*k):%d:%d:%d:%d with "
+                "candlesticks whiskerbars lw 1.5 lc k+1 title columnheader(1), "
+                "for [k=0:%zu] 'population.dat' index k using ($1+1.5*k):%d "
+                "with linespoints lw 2 pt 7 lc k+1 notitle\n",
+                panel[k][0], panel[k][1], n_post - 1, c0 + 1, c0, c0 + 4,
+                c0 + 3, n_post - 1, c0 + 2);
     }
     fputs("unset multiplot\n", gp);
-    if (fclose(gp) != 0 && !bad)
-        return err_set(e, ERR_IO, "%s: write failed", gpath);
-    if (bad) {
-        unlink(gpath);
-        return err_set(e, ERR_CANTCREAT, "%s: a figure path with a control "
-                       "character", png);
-    }
-    return 0;
 }
 
 /* Print the table and write the data file (one block per posture). */
-static int table(struct pl_pop *p, FILE *out, const char *dat,
-                 struct err *e)
+static int table(struct pl_pop *p, FILE *out, FILE *f, struct err *e)
 {
     double *buf = malloc((p->n ? p->n : 1) * sizeof *buf);
-    FILE *f = fopen(dat, "w");
-    if (buf == NULL || f == NULL) {
-        free(buf);
-        if (f)
-            fclose(f);
-        return buf ? err_set(e, ERR_CANTCREAT, "%s: %s", dat,
-                             strerror(errno))
-                   : err_set(e, ERR_NOMEM, "out of memory");
-    }
+    if (buf == NULL)
+        return err_set(e, ERR_NOMEM, "out of memory");
     fprintf(out, "%-10s %7s %6s  %-9s %10s %10s %10s %10s %10s\n", "posture",
             "recline", "cases", "quantity", "p5", "p25", "p50", "p75", "p95");
     int last_post = -1;
@@ -293,41 +255,52 @@ static int table(struct pl_pop *p, FILE *out, const char *dat,
         fputc('\n', f);
     }
     free(buf);
-    if (fclose(f) != 0)
-        return err_set(e, ERR_IO, "%s: write failed", dat);
     return 0;
+}
+
+/* The folder of path ("." for a bare name) into buf. */
+static void folder_of(const char *path, char *buf, size_t n)
+{
+    const char *slash = strrchr(path, '/');
+    if (slash == NULL)
+        snprintf(buf, n, ".");
+    else if (slash == path)
+        snprintf(buf, n, "/");
+    else
+        snprintf(buf, n, "%.*s", (int)(slash - path), path);
 }
 
 int pl_pop_report(struct pl_pop *p, FILE *out, const char *png,
                   struct err *e)
 {
-    char base[POP_PATH_LEN], dat[POP_PATH_LEN + 8], gpath[POP_PATH_LEN + 8];
-    size_t n = strlen(png);
+    struct fmt_gp g;
+    FILE *dat = NULL;
+    char dir[POP_PATH_LEN];
     int rc;
-    if (n >= sizeof base)
+    if (strlen(png) >= sizeof dir)
         return err_set(e, ERR_CANTCREAT, "%s: figure path too long", png);
-    snprintf(base, sizeof base, "%s", png);
-    if (n > 4 && strcmp(base + n - 4, ".png") == 0)
-        base[n - 4] = '\0';
-    snprintf(dat, sizeof dat, "%s.dat", base);
-    snprintf(gpath, sizeof gpath, "%s.gp", base);
     qsort(p->c, p->n, sizeof *p->c, by_group);
     fprintf(out, "population summary: %zu cases, %zu failed; percentiles "
             "over the subjects (load share = backrest normal load / body "
             "weight)\n", p->n, p->n_failed);
-    if ((rc = table(p, out, dat, e)) != 0)
-        return rc;
-    print_extremes(out, p);
-    if (p->n == 0)
-        return 0;
-    if ((rc = write_script(gpath, png, dat, p->n_postures, e)) != 0)
-        return rc;
-    if ((rc = pl_fig_run_script(gpath, e)) != 0) {
-        unlink(png);
-        return rc;
+    if ((rc = fmt_gp_open(&g, "population", 900, 1200, e)) == 0 &&
+        (rc = fmt_gp_data(&g, "population.dat", &dat, e)) == 0) {
+        rc = table(p, out, dat, e);
+        int rc_close = fmt_gp_data_close(dat, e);
+        rc = rc ? rc : rc_close;
     }
-    fprintf(out, "figure: %s\n", png);
-    return 0;
+    if (rc == 0) {
+        print_extremes(out, p);
+        if (p->n > 0) {
+            write_script(g.script, p->n_postures);
+            folder_of(png, dir, sizeof dir);
+            if ((rc = fmt_gp_draw(&g, png, e)) == 0 &&
+                (rc = fmt_gp_keep(&g, dir, e)) == 0)
+                fprintf(out, "figure: %s\n", png);
+        }
+    }
+    fmt_gp_close(&g);
+    return rc;
 }
 
 void pl_pop_png_path(const char *out_path, const char *figures_dir,

@@ -12,7 +12,7 @@ done
 seat-pipeline --population ansur2 --recline 110,135 -o pop.h5 > summary.txt || exit 1
 grep -q '^population summary: 12136 cases, 0 failed' summary.txt || { cat summary.txt; exit 1; }
 [ "$(head -c 4 pop-population.png | od -An -c | tr -d ' ')" = '211PNG' ] || { echo "no PNG"; exit 1; }
-grep -q ansur2 pop-population.gp && { echo "a subject in the gnuplot script"; exit 1; }
+grep -q ansur2 population.gp && { echo "a subject in the gnuplot script"; exit 1; }
 "$py" - "$SEAT_DATASETS/ansur2/ansur2.csv" <<'PY' || exit 1
 import collections, csv, math, sys
 import h5py, numpy
