@@ -155,7 +155,7 @@ asan:
 
 # --- main job, benchmark, fuzzing -------------------------------------------
 run: all
-	$(Q)PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/seat-pipeline paper --datasets datasets --sensor-root ../shared/sensor -o results/paper.h5 --figures results
+	$(Q)PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/seat-pipeline paper --datasets datasets -o results/paper.h5 --figures results
 
 bench: all
 	$(Q)sh tests/tools/bench.sh $(BIN)

@@ -1,4 +1,4 @@
-/* archive.h - the HDF5 archive of ../shared/DESIGN.md ("The HDF5 archive").
+/* archive.h - the HDF5 archive of README.md ("The HDF5 archive").
  *
  *   /records/KIND/COLUMN   1-D datasets, one per column, chunked + deflate,
  *                          each with a `units` attribute (UDUNITS; "1" for

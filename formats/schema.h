@@ -29,7 +29,7 @@ struct fmt_schema {
     size_t n_fields;
 };
 
-/* The record kinds of DESIGN.md.  The `case` column (case id) that every
+/* The record kinds of README.md.  The `case` column (case id) that every
  * record after `case` carries is written by fmt_schema_write's case_id
  * argument and is not a struct member. */
 extern const struct fmt_schema fmt_case_schema;

@@ -31,7 +31,7 @@ enum sns_units { SNS_RAW, SNS_PA, SNS_KPA, SNS_MMHG };
 
 /* One sensor of a discrete layout: its data column and its footprint on the
  * backrest (centre, width along u, height along v), as placed by the
- * layout file (backrest coordinates of DESIGN.md: u > 0 to the left). */
+ * layout file (backrest coordinates of README.md: u > 0 to the left). */
 struct sns_sensor {
     char name[32];
     int column;        /* 1-based field of the data line */

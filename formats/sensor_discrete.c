@@ -2,7 +2,7 @@
  * per sensor, no header; a layout file (sensor_layout.c) says which field is
  * which sensor and where its footprint lies.  The Sensomative wheelchair
  * recordings are such files: 32 fields, CRLF, and a first line that may be
- * incomplete (../shared/sensor/sensomative_wheelchair/README.md), which
+ * incomplete (datasets/recordings/sensomative_wheelchair/README.md), which
  * skip_lines = -1 detects and skips, counting it in sns_skipped(). */
 #include "sensor_int.h"
 

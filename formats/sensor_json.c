@@ -1,7 +1,7 @@
 /* sensor_json.c - PoPu in-bed pressure maps (JSON): one object with
  * "<sheet>_rows", "<sheet>_columns" and "snapshots": {"0": {"id": ...,
  * "<sheet>_readings": [rows * columns integers, row-major]}, ...}
- * (../shared/sensor/popu_bed/README.md).  Each readings array is a frame;
+ * (datasets/recordings/popu_bed/README.md).  Each readings array is a frame;
  * the index keeps the byte offset of its '['.  Units are raw (not stated)
  * and the pitch is not given: both come from the options, as for a matrix.
  * Not a general JSON parser: it reads keys, strings, numbers and brackets,

@@ -2,7 +2,7 @@
  * a `KEY value` header ended by `ASCII_DATA @@`, then `Frame n[, time,, date,
  * ,,Raw Sum=,,sum]` blocks of ROWS lines of COLS comma-separated cells
  * (`B` = no sensel), and a closing `@@`.  Format as documented in
- * ../shared/sensor/pressuRe_exports/README.md. */
+ * datasets/recordings/pressuRe_exports/README.md. */
 #include "sensor_int.h"
 
 #include <math.h>

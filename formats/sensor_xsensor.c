@@ -4,7 +4,7 @@
  * figures, `SENSELS` and Rows lines of Columns cells), then `GROUP` region
  * summaries, which are skipped.  Lines are padded with commas and separated
  * by comma-only lines.  As documented in
- * ../shared/sensor/pressuRe_exports/README.md. */
+ * datasets/recordings/pressuRe_exports/README.md. */
 #include "sensor_int.h"
 
 #include <math.h>

@@ -1,4 +1,4 @@
-/* stream.c - the tagged CSV record stream (stream.h; DESIGN.md "The record
+/* stream.c - the tagged CSV record stream (stream.h; README.md "The record
  * stream").  Parsing is csvline.c's libcsv driver; this file adds kinds,
  * headers, column lookup, number parsing, pass-through writing and case
  * groups. */

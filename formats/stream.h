@@ -1,4 +1,4 @@
-/* stream.h - the tagged CSV record stream of ../shared/DESIGN.md, on libcsv.
+/* stream.h - the tagged CSV record stream of README.md, on libcsv.
  *
  * A stream is lines of RFC 4180 CSV.  The first field names the line's kind:
  *     ##free text               a comment (provenance); passed through
@@ -13,7 +13,7 @@
  * On error an output argument is left untouched.
  *
  * Reading a case at a time: fmt_group_next collects one `case` record and
- * every record after it up to the next `case` (DESIGN.md: records are grouped
+ * every record after it up to the next `case` (README.md: records are grouped
  * by case), writing everything before the first case straight through.  A
  * stage processes the group, writes it through with fmt_group_write and
  * appends its own records; memory stays one case deep. */

@@ -33,6 +33,7 @@
 #define N_SWEEP 19 /* (180 - 90) / 5 + 1 */
 #define LUMBAR_ROI "0.08:0.2" /* paper section 3, Fig. 8's white box */
 #define LUMBAR_MID_M 0.14     /* its middle: where a gridded mat is centred */
+#define RECORDINGS_DIR "recordings" /* the bundled ones, in the datasets */
 #define SENSOMATIVE_FILE "sensomative_wheelchair/data/csv_files/user1_s1.csv"
 #define SENSOMATIVE_LAYOUT "sensors/sensomative-backrest.csv"
 #define SENSOMATIVE_PLACE "sensors/sensomative-backrest-place.csv"
@@ -274,10 +275,12 @@ int pl_cmd_paper(struct pl_opts *o)
     /* the recorded frame */
     if (o->sensor)
         snprintf(spath, sizeof spath, "%s", o->sensor);
-    else
-        snprintf(spath, sizeof spath, "%s/%s",
-                 o->sensor_root ? o->sensor_root : "../shared/sensor",
+    else if (o->sensor_root)
+        snprintf(spath, sizeof spath, "%s/%s", o->sensor_root,
                  SENSOMATIVE_FILE);
+    else
+        snprintf(spath, sizeof spath, "%s/%s/%s", s.datasets,
+                 RECORDINGS_DIR, SENSOMATIVE_FILE);
     if (o->sensor_layout)
         snprintf(lpath, sizeof lpath, "%s", o->sensor_layout);
     else

@@ -3,7 +3,7 @@
  * and the sensor frame onto the screen's cells, the shading on one shared
  * scale, the frame with its axis labels, the region-of-interest box and
  * the legend.  Heights go upward, the seat's width across, u increasing to
- * the right (u > 0 is the occupant's left, DESIGN.md). */
+ * the right (u > 0 is the occupant's left, README.md "Frames"). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

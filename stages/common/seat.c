@@ -1,4 +1,4 @@
-/* seat.c - names of the nine segments (DESIGN.md numbering). */
+/* seat.c - names of the nine segments (docs/model.md §1 numbering). */
 #include "seat.h"
 
 const char *seat_seg_name(int seg)

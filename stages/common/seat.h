@@ -1,5 +1,5 @@
 /* seat.h - the plain structs the stages pass to each other in process.
- * Each struct mirrors one record kind of the stream (../shared/DESIGN.md):
+ * Each struct mirrors one record kind of the stream (README.md, "The record stream"):
  * member name = column name = HDF5 dataset name, with its unit.  The
  * binding between struct and record is formats/schemas.c.  NaN means
  * "missing" in every double member. */
@@ -8,7 +8,7 @@
 
 #include <stddef.h>
 
-/* Segments numbered from the floor up (DESIGN.md).  Index arrays by
+/* Segments numbered from the floor up (docs/model.md §1).  Index arrays by
  * seg - 1.  Joint i joins segment i and i + 1 and carries the paper's
  * theta_i (Table 1). */
 enum seat_seg {

@@ -1,6 +1,6 @@
 /* surface.h - a backrest surface as a polynomial height field.
  *
- * Backrest frame (DESIGN.md): v is height along the backrest from the line
+ * Backrest frame (README.md, "Frames"): v is height along the backrest from the line
  * where seat pan and backrest meet, u is lateral (0 at the mid-line, > 0 to
  * the occupant's left).  w is the surface's offset toward the occupant,
  * normal to the backrest plane:

@@ -17,7 +17,7 @@ struct frc_params {
 #define FRC_BN_MIN_M 1e-6
 
 /* Forces on each of the nine segments of case c (friction u = c->friction),
- * DESIGN.md numbering (1 feet .. 9 head; the paper's eq 13-21 call the head
+ * docs/model.md §1 numbering (1 feet .. 9 head; the paper's eq 13-21 call the head
  * 8).  Segments 9 down to 4 follow the backward recursion, eq 8-12, with
  * these readings (docs/model.md):
  *   e_j: unit vector lower -> upper joint; delta_j = acos(e_j . g^) (eq 9);

@@ -1,5 +1,5 @@
 /* seg_case.c - look up postures and bodies, and check one case's values
- * against the model's domain (DESIGN.md: recline 90-180 deg, tilt in
+ * against the model's domain (README.md: recline 90-180 deg, tilt in
  * [0, 1], positive mass and stature). */
 #include <math.h>
 #include <string.h>

@@ -17,7 +17,7 @@
 #define SEG_ARC_LIMIT 64
 
 /* y, dy/dx, d2y/dx2 of the polynomial at x (Horner's rule, as printed:
- * NOTES.md, the coefficients are badly conditioned). */
+ * docs/paper-notes.md, the coefficients are badly conditioned). */
 static void poly_eval(const double p[SEG_SPINE_DEG + 1], double x, double *y,
                       double *dy, double *d2y)
 {
@@ -135,7 +135,7 @@ int seg_model_prepare(struct seg_model *m, struct err *e)
 
 void seg_spine_angles(const struct seg_posture *p, double theta_deg[3])
 {
-    /* The curve's frame is the mirror of Table 1's (NOTES.md): a chord
+    /* The curve's frame is the mirror of Table 1's (docs/paper-notes.md): a chord
      * turning toward anterior (+y) is a negative Table 1 angle. */
     for (int k = 0; k < 3; k++)
         theta_deg[k] = -(p->geom.alpha_rad[k + 1] - p->geom.alpha_rad[k]) *

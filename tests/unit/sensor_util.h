@@ -1,6 +1,7 @@
 /* sensor_util.h - helpers for the sensor-reader unit tests: the path of a
- * real export under $SHARED (NULL, so the test skips, when unset), and
- * opening a source on an in-memory text. */
+ * bundled real export under $SEAT_DATASETS/recordings (else
+ * datasets/recordings; NULL, after saying which path, when it cannot be
+ * read: the test then fails), and opening a source on an in-memory text. */
 #ifndef SEAT_TEST_SENSOR_UTIL_H
 #define SEAT_TEST_SENSOR_UTIL_H
 
@@ -10,15 +11,17 @@
 
 #include "sensor.h"
 
-static const char *shared_path(const char *rel, char *buf, size_t n)
+static const char *recording_path(const char *rel, char *buf, size_t n)
 {
-    const char *s = getenv("SHARED");
-    if (s == NULL || *s == '\0')
-        return NULL;
-    snprintf(buf, n, "%s/sensor/%s", s, rel);
+    const char *d = getenv("SEAT_DATASETS");
+    if (d == NULL || *d == '\0')
+        d = "datasets";
+    snprintf(buf, n, "%s/recordings/%s", d, rel);
     FILE *f = fopen(buf, "rb");
-    if (f == NULL)
+    if (f == NULL) {
+        printf("  cannot read %s\n", buf);
         return NULL;
+    }
     fclose(f);
     return buf;
 }

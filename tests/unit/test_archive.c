@@ -595,16 +595,16 @@ int main(void)
     }
     char cmd[600];
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    test_round_trip();
-    test_units_and_layout();
-    test_bad_numbers();
-    test_struct_path();
-    test_long_and_many();
-    test_many_structs();
-    test_temp_name_and_abort();
-    test_checksums();
-    test_maps_and_frames();
-    test_damaged();
+    RUN(test_round_trip());
+    RUN(test_units_and_layout());
+    RUN(test_bad_numbers());
+    RUN(test_struct_path());
+    RUN(test_long_and_many());
+    RUN(test_many_structs());
+    RUN(test_temp_name_and_abort());
+    RUN(test_checksums());
+    RUN(test_maps_and_frames());
+    RUN(test_damaged());
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     (void)system(cmd);
     return check_done();

@@ -130,8 +130,8 @@ int main(void)
         CHECK(0);
         return check_done();
     }
-    body_data_matches_sources();
-    body_data_refuses_bad_seats();
-    body_data_spine_segments_roundtrip();
+    RUN(body_data_matches_sources());
+    RUN(body_data_refuses_bad_seats());
+    RUN(body_data_spine_segments_roundtrip());
     return check_done();
 }

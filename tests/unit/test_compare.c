@@ -217,10 +217,10 @@ static void show(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    self_compare();
-    gain_raw();
-    shifted();
-    spd_and_roi();
-    show();
+    RUN(self_compare());
+    RUN(gain_raw());
+    RUN(shifted());
+    RUN(spd_and_roi());
+    RUN(show());
     return check_done();
 }

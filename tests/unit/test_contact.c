@@ -199,10 +199,10 @@ static void surface_fit_recovers_polynomial(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    ridge_curvature();
-    saddle_directions();
-    tilt_splits_left_right();
-    solve_errors_leave_out_untouched();
-    surface_fit_recovers_polynomial();
+    RUN(ridge_curvature());
+    RUN(saddle_directions());
+    RUN(tilt_splits_left_right());
+    RUN(solve_errors_leave_out_untouched());
+    RUN(surface_fit_recovers_polynomial());
     return check_done();
 }

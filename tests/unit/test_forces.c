@@ -323,16 +323,16 @@ int main(void)
         CHECK(0);
         return check_done();
     }
-    forces_head_closed_form();
-    forces_wrench_matches_planar();
-    forces_full_wrench_balances_globally();
-    forces_scale_with_mass();
-    forces_friction_direction();
-    forces_recline_direction();
-    forces_fig7_upper_rises_lower_steady();
-    forces_lift_off();
-    forces_contact_at_joint_refused();
-    forces_slouched_flows_without_contact();
-    forces_speed();
+    RUN(forces_head_closed_form());
+    RUN(forces_wrench_matches_planar());
+    RUN(forces_full_wrench_balances_globally());
+    RUN(forces_scale_with_mass());
+    RUN(forces_friction_direction());
+    RUN(forces_recline_direction());
+    RUN(forces_fig7_upper_rises_lower_steady());
+    RUN(forces_lift_off());
+    RUN(forces_contact_at_joint_refused());
+    RUN(forces_slouched_flows_without_contact());
+    RUN(forces_speed());
     return check_done();
 }

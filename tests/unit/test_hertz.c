@@ -209,7 +209,7 @@ static void moduli_match_the_loader(void)
 }
 
 /* P0 below P*: the root of the unclamped eq 30 that lies under P*, by
- * bisection on h (NOTES: h rises to one maximum, 273.46 Pa at 22.2 kPa). */
+ * bisection on h (docs/paper-notes.md: h rises to one maximum, 273.46 Pa at 22.2 kPa). */
 static void p0_is_the_physical_root(void)
 {
     double A = 1.25, B = 4.1667, k, E;
@@ -217,7 +217,7 @@ static void p0_is_the_physical_root(void)
     CHECK(cnt_hertz_k(B / A, &k, &E, &e) == 0);
     double hmax = h_raw(22201.86);
     CHECK_NEAR(hmax, 273.46, 0, 0.01);
-    /* NOTES: F_max = 2 pi E^2 h_max / (3k (A+B)^2), ~60 N for this geometry */
+    /* docs/paper-notes.md: F_max = 2 pi E^2 h_max / (3k (A+B)^2), ~60 N for this geometry */
     double Fmax = 2 * UNIT_PI * E * E * hmax / (3 * k * (A + B) * (A + B));
     CHECK_NEAR(Fmax, 60.4, 0, 0.1);
     for (double F = 1; F < 0.99 * Fmax; F *= 1.7) {
@@ -412,17 +412,17 @@ static void case_speed(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    load_paper();
-    k_is_one_for_equal_curvatures();
-    k_solves_eq24();
-    sphere_on_plane();
-    eq31_gives_back_F();
-    moduli_match_the_loader();
-    p0_is_the_physical_root();
-    clamp_is_continuous();
-    no_point_contact_is_an_error();
-    boresi_matches_the_tensor();
-    solve_speed();
-    case_speed();
+    RUN(load_paper());
+    RUN(k_is_one_for_equal_curvatures());
+    RUN(k_solves_eq24());
+    RUN(sphere_on_plane());
+    RUN(eq31_gives_back_F());
+    RUN(moduli_match_the_loader());
+    RUN(p0_is_the_physical_root());
+    RUN(clamp_is_continuous());
+    RUN(no_point_contact_is_an_error());
+    RUN(boresi_matches_the_tensor());
+    RUN(solve_speed());
+    RUN(case_speed());
     return check_done();
 }

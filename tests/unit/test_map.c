@@ -382,14 +382,14 @@ static void raster_speed(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    pressure_is_eq25();
-    whole_ellipse_gives_F();
-    cell_matches_adaptive_quadrature();
-    map_total_matches_sum_F();
-    cells_match_rect_integral();
-    mirror_pair_matches_separate();
-    grid_default_and_checks();
-    fast_raster_matches_exact();
-    raster_speed();
+    RUN(pressure_is_eq25());
+    RUN(whole_ellipse_gives_F());
+    RUN(cell_matches_adaptive_quadrature());
+    RUN(map_total_matches_sum_F());
+    RUN(cells_match_rect_integral());
+    RUN(mirror_pair_matches_separate());
+    RUN(grid_default_and_checks());
+    RUN(fast_raster_matches_exact());
+    RUN(raster_speed());
     return check_done();
 }

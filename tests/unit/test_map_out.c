@@ -72,7 +72,7 @@ static void png_two_panels(void)
 
 int main(void)
 {
-    ascii_rows_and_scale();
-    png_two_panels();
+    RUN(ascii_rows_and_scale());
+    RUN(png_two_panels());
     return check_done();
 }

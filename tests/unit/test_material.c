@@ -407,16 +407,16 @@ static void poly_min_finds_interior_and_end_minima(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    linear_gives_constant_modulus();
-    ogden_gives_its_tangent_modulus();
-    mooney_rivlin_gives_its_tangent_modulus();
-    paper_cushion_round_trip();
-    auto_degree_is_the_best_stated();
-    curves_count_equally();
-    measured_pairing_agrees_on_exact_data();
-    bad_points_are_refused_with_their_line();
-    falling_curve_is_refused();
-    knee_parabola_is_refused_saying_where();
-    poly_min_finds_interior_and_end_minima();
+    RUN(linear_gives_constant_modulus());
+    RUN(ogden_gives_its_tangent_modulus());
+    RUN(mooney_rivlin_gives_its_tangent_modulus());
+    RUN(paper_cushion_round_trip());
+    RUN(auto_degree_is_the_best_stated());
+    RUN(curves_count_equally());
+    RUN(measured_pairing_agrees_on_exact_data());
+    RUN(bad_points_are_refused_with_their_line());
+    RUN(falling_curve_is_refused());
+    RUN(knee_parabola_is_refused_saying_where());
+    RUN(poly_min_finds_interior_and_end_minima());
     return check_done();
 }

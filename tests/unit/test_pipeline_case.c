@@ -91,8 +91,8 @@ int main(void)
     /* 5 mm cells over the 0.44 m x 0.5 m default backrest */
     CHECK(s.m.grid.nu == 88 && s.m.grid.nv == 100);
     CHECK_NEAR(s.m.grid.u0_m, -0.22, 0, 1e-12);
-    map_integrates_to_the_loads();
-    bad_case_fails_at_segment();
-    no_map_without_buffer();
+    RUN(map_integrates_to_the_loads());
+    RUN(bad_case_fails_at_segment());
+    RUN(no_map_without_buffer());
     return check_done();
 }

@@ -145,9 +145,9 @@ static void sched_cancel_stops(void)
 int main(void)
 {
     CHECK(pl_cpu_count() >= 1);
-    sched_order_independent_of_workers();
-    sched_empty_and_exact_blocks();
-    sched_write_error_stops();
-    sched_cancel_stops();
+    RUN(sched_order_independent_of_workers());
+    RUN(sched_empty_and_exact_blocks());
+    RUN(sched_write_error_stops());
+    RUN(sched_cancel_stops());
     return check_done();
 }

@@ -120,9 +120,9 @@ static void case_file_read_and_counted(void)
 
 int main(void)
 {
-    shard_parse_accepts_k_of_n();
-    shards_partition_the_cases();
-    source_gives_cases_in_blocks();
-    case_file_read_and_counted();
+    RUN(shard_parse_accepts_k_of_n());
+    RUN(shards_partition_the_cases());
+    RUN(source_gives_cases_in_blocks());
+    RUN(case_file_read_and_counted());
     return check_done();
 }

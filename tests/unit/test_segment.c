@@ -81,7 +81,7 @@ static void segment_table1_angles(void)
     }
 }
 
-/* The printed eq 1 coefficient c1 found by calibration is near NOTES.md's
+/* The printed eq 1 coefficient c1 found by calibration is near docs/paper-notes.md's
  * independent fit, -11.2 +- 0.5. */
 static void segment_erected_c1_near_notes(void)
 {
@@ -333,17 +333,17 @@ int main(void)
         CHECK(0);
         return check_done();
     }
-    segment_table1_angles();
-    segment_erected_c1_near_notes();
-    segment_masses_sum_to_body();
-    segment_stature_scales_lengths();
-    segment_recline_only_rotates();
-    segment_chain_is_connected();
-    segment_slouched_has_no_contact();
-    segment_contacts_follow_section_2_2();
-    segment_refuses_out_of_range();
-    segment_contact_at_joint_is_refused();
-    segment_eq4_and_radius_closed_forms();
-    segment_caseset_lists_and_ranges();
+    RUN(segment_table1_angles());
+    RUN(segment_erected_c1_near_notes());
+    RUN(segment_masses_sum_to_body());
+    RUN(segment_stature_scales_lengths());
+    RUN(segment_recline_only_rotates());
+    RUN(segment_chain_is_connected());
+    RUN(segment_slouched_has_no_contact());
+    RUN(segment_contacts_follow_section_2_2());
+    RUN(segment_refuses_out_of_range());
+    RUN(segment_contact_at_joint_is_refused());
+    RUN(segment_eq4_and_radius_closed_forms());
+    RUN(segment_caseset_lists_and_ranges());
     return check_done();
 }

@@ -32,9 +32,9 @@ static void real_file(const struct sns_layout *lay, const char *rel,
                       size_t frames, const double total[12])
 {
     char buf[4096];
-    const char *path = shared_path(rel, buf, sizeof buf);
+    const char *path = recording_path(rel, buf, sizeof buf);
     if (path == NULL) {
-        printf("skip: $SHARED/sensor/%s not found\n", rel);
+        CHECK(!"the bundled recording is readable");
         return;
     }
     struct sns_options o;
@@ -152,12 +152,12 @@ int main(void)
                                   21221, 10679, 21829, 18,   10043, 0};
     static const double t3[12] = {2114, 14553, 405, 2213, 4053,  16313,
                                   76960, 174,  46062, 0,   47472, 0};
-    real_file(lay, "sensomative_wheelchair/data/csv_files/user1_s1.csv", 3089,
-              t1);
-    real_file(lay, "sensomative_wheelchair/data/csv_files/user3_s1.csv", 1307,
-              t3);
-    bad_inputs(lay);
-    matrix();
+    RUN(real_file(lay, "sensomative_wheelchair/data/csv_files/user1_s1.csv", 3089,
+              t1));
+    RUN(real_file(lay, "sensomative_wheelchair/data/csv_files/user3_s1.csv", 1307,
+              t3));
+    RUN(bad_inputs(lay));
+    RUN(matrix());
     sns_layout_free(lay);
     return check_done();
 }

@@ -19,9 +19,9 @@ static void real_file(const char *rel, size_t rows, size_t cols,
                       const double sums[10], double first)
 {
     char buf[4096];
-    const char *path = shared_path(rel, buf, sizeof buf);
+    const char *path = recording_path(rel, buf, sizeof buf);
     if (path == NULL) {
-        printf("skip: $SHARED/sensor/%s not found\n", rel);
+        CHECK(!"the bundled recording is readable");
         return;
     }
     struct sns_options o;
@@ -101,10 +101,10 @@ int main(void)
                                     13768, 13907, 14534, 14631, 14722};
     static const double senso[10] = {34997, 35005, 35018, 35012, 35013,
                                      35012, 35004, 35010, 35007, 35011};
-    real_file("popu_bed/preview_data/tactilus_data/4/supine1_0.json", 64, 27,
-              tact, 0);
-    real_file("popu_bed/preview_data/sensomatt_data/4/supine1_0.json", 12, 6,
-              senso, 486);
-    bad_inputs();
+    RUN(real_file("popu_bed/preview_data/tactilus_data/4/supine1_0.json", 64, 27,
+              tact, 0));
+    RUN(real_file("popu_bed/preview_data/sensomatt_data/4/supine1_0.json", 12, 6,
+              senso, 486));
+    RUN(bad_inputs());
     return check_done();
 }

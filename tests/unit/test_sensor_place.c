@@ -186,9 +186,9 @@ static void discrete(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    orientations();
-    units();
-    sidecar();
-    discrete();
+    RUN(orientations());
+    RUN(units());
+    RUN(sidecar());
+    RUN(discrete());
     return check_done();
 }

@@ -16,10 +16,10 @@ static void real_file(void)
 {
     char buf[4096];
     const char *path =
-        shared_path("pressuRe_exports/inst/extdata/iscan_test.csv", buf,
+        recording_path("pressuRe_exports/inst/extdata/iscan_test.csv", buf,
                     sizeof buf);
     if (path == NULL) {
-        printf("skip: $SHARED/sensor/pressuRe_exports not found\n");
+        CHECK(!"the bundled recording is readable");
         return;
     }
     struct sns_source *s = NULL;
@@ -193,9 +193,9 @@ static void bad_inputs(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    real_file();
-    small_file();
-    crlf();
-    bad_inputs();
+    RUN(real_file());
+    RUN(small_file());
+    RUN(crlf());
+    RUN(bad_inputs());
     return check_done();
 }

@@ -55,10 +55,10 @@ static void real_file(void)
 {
     char buf[4096];
     const char *path =
-        shared_path("pressuRe_exports/inst/extdata/xsensor_data.csv", buf,
+        recording_path("pressuRe_exports/inst/extdata/xsensor_data.csv", buf,
                     sizeof buf);
     if (path == NULL) {
-        printf("skip: $SHARED/sensor/pressuRe_exports not found\n");
+        CHECK(!"the bundled recording is readable");
         return;
     }
     struct sns_source *s = NULL;
@@ -167,7 +167,7 @@ static void bad_inputs(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    real_file();
-    bad_inputs();
+    RUN(real_file());
+    RUN(bad_inputs());
     return check_done();
 }

@@ -99,6 +99,6 @@ int main(void)
         CHECK(0);
         return check_done();
     }
-    runs_refuse_a_case_and_go_on();
+    RUN(runs_refuse_a_case_and_go_on());
     return check_done();
 }

@@ -299,14 +299,14 @@ static void stream_reads_pipe_in_chunks(void)
 
 int main(void)
 {
-    stream_reads_columns_by_name();
-    stream_numbers_round_trip();
-    stream_bad_input_is_located();
-    stream_rejects_bad_numbers();
-    stream_passes_through_unchanged();
-    stream_groups_cases();
-    schema_round_trips_a_segment();
-    schema_read_leaves_output_on_error();
-    stream_reads_pipe_in_chunks();
+    RUN(stream_reads_columns_by_name());
+    RUN(stream_numbers_round_trip());
+    RUN(stream_bad_input_is_located());
+    RUN(stream_rejects_bad_numbers());
+    RUN(stream_passes_through_unchanged());
+    RUN(stream_groups_cases());
+    RUN(schema_round_trips_a_segment());
+    RUN(schema_read_leaves_output_on_error());
+    RUN(stream_reads_pipe_in_chunks());
     return check_done();
 }

@@ -89,8 +89,8 @@ static void bad_input_is_refused_with_line_and_reason(void)
 
 int main(void)
 {
-    curves_lines_and_source();
-    kpa_is_converted_once();
-    bad_input_is_refused_with_line_and_reason();
+    RUN(curves_lines_and_source());
+    RUN(kpa_is_converted_once());
+    RUN(bad_input_is_refused_with_line_and_reason());
     return check_done();
 }

@@ -79,8 +79,8 @@ static void table_rejects_malformed_files(void)
 
 int main(void)
 {
-    table_reads_source_and_cells();
-    table_locates_bad_values();
-    table_rejects_malformed_files();
+    RUN(table_reads_source_and_cells());
+    RUN(table_locates_bad_values());
+    RUN(table_rejects_malformed_files());
     return check_done();
 }

@@ -252,12 +252,12 @@ static void fitting(void)
 
 int main(void)
 {
-    heat_levels();
-    viridis();
-    canvas();
-    keys();
-    stepping();
-    sampling();
-    fitting();
+    RUN(heat_levels());
+    RUN(viridis());
+    RUN(canvas());
+    RUN(keys());
+    RUN(stepping());
+    RUN(sampling());
+    RUN(fitting());
     return check_done();
 }

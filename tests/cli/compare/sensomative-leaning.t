@@ -7,8 +7,8 @@
 # orientation was chosen on these two files (see the `##` lines of
 # datasets/sensors/sensomative-backrest.csv), so this is a regression
 # check, not an independent test of the layout.
-W="$SHARED/sensor/sensomative_wheelchair/data/csv_files"
-[ -r "$W/user1_s1.csv" ] || { echo "no $W"; exit 77; }
+W="$SEAT_DATASETS/recordings/sensomative_wheelchair/data/csv_files"
+[ -r "$W/user1_s1.csv" ] || { echo "no $W"; exit 1; }
 for u in user1_s1 user3_s1; do
     seat-compare --sensor "$W/$u.csv" --layout "$TOP/datasets/sensors/sensomative-backrest.csv" \
         --label-field 32 --roi 0:0.5 -i "$CASE_DIR/lumbar.csv" --frames 1:100000 |

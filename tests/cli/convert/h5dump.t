@@ -1,5 +1,5 @@
 # h5dump (hdf5-tools) reads the archive without this tool: the layout of
-# DESIGN.md, the units attribute, the values, the provenance attributes.
+# README.md, the units attribute, the values, the provenance attributes.
 command -v h5dump >/dev/null 2>&1 || { echo "h5dump not installed"; exit 77; }
 seat-convert -i "$CASE_DIR/sample.csv" -o run.h5 || exit 1
 fail() { echo "h5dump.t: $*"; exit 1; }

@@ -2,8 +2,8 @@
 # sum of the cells seat-frames read equals the "Raw Sum" Tekscan wrote on
 # the frame's own line (column vendor_sum): an independent check of the
 # reader, frame by frame.
-f="$SHARED/sensor/pressuRe_exports/inst/extdata/iscan_test.csv"
-[ -r "$f" ] || { echo "no $f"; exit 77; }
+f="$SEAT_DATASETS/recordings/pressuRe_exports/inst/extdata/iscan_test.csv"
+[ -r "$f" ] || { echo "no $f"; exit 1; }
 seat-frames "$f" > frames.csv || exit 1
 awk -F, '/^#frame/{for(i=2;i<=NF;i++)c[$i]=i}
          /^frame,/{n++; if ($c["sum"] != $c["vendor_sum"]) {bad++; print "frame " $c["frame"] ": sum " $c["sum"] " vendor " $c["vendor_sum"]}}

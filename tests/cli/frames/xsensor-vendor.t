@@ -5,8 +5,8 @@
 # pressure x area.  The file prints cells and figures to 0.01, so means and
 # peaks agree to 0.01 mmHg; it prints the sensel width as 0.86 cm (to
 # 0.005/0.86 = 0.6 %), so areas and loads agree to 1.2 %.
-f="$SHARED/sensor/pressuRe_exports/inst/extdata/xsensor_data.csv"
-[ -r "$f" ] || { echo "no $f"; exit 77; }
+f="$SEAT_DATASETS/recordings/pressuRe_exports/inst/extdata/xsensor_data.csv"
+[ -r "$f" ] || { echo "no $f"; exit 1; }
 seat-frames "$f" > frames.csv || exit 1
 awk -F, 'function abs(x) {return x < 0 ? -x : x}
          /^#frame/{for(i=2;i<=NF;i++)c[$i]=i}

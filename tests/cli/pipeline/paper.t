@@ -1,8 +1,9 @@
-# The paper job (make run's command) writes the archive with the layout of
-# DESIGN.md, four PNG figures, and prints the summary and ASCII maps.
+# The paper job (make run's command, with the default --sensor-root: the
+# bundled recordings of the datasets folder) writes the archive with the layout of
+# README.md, four PNG figures, and prints the summary and ASCII maps.
 . "$CASE_DIR/lib.inc"
 need seat-pipeline h5dump
-seat-pipeline paper --datasets "$SEAT_DATASETS" --sensor-root "$SHARED/sensor" \
+seat-pipeline paper --datasets "$SEAT_DATASETS" \
     -o results/paper.h5 --figures results > out.txt 2>err.txt || { cat err.txt; fail "paper exited $?"; }
 for f in results/paper.h5 results/fig6.png results/fig7.png results/fig8.png results/fig-recline-sweep.png; do
     [ -s "$f" ] || fail "missing $f"

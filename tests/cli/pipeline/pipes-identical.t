@@ -15,7 +15,7 @@ esac
 sh -c "$line" || fail "the -n line exited $?"
 same_archive in.h5 shell.h5
 # with a recorded frame to compare against: the same metric records
-rec="$SHARED/sensor/sensomative_wheelchair/data/csv_files/user1_s1.csv"
+rec="$SEAT_DATASETS/recordings/sensomative_wheelchair/data/csv_files/user1_s1.csv"
 if [ -f "$rec" ]; then
     cmp="--sensor $rec --sensor-layout $SEAT_DATASETS/sensors/sensomative-backrest.csv --roi 0.08:0.2"
     seat-pipeline --recline 120:150:10 $cmp -o sin.h5 || fail "--sensor in-process exited $?"

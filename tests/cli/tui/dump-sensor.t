@@ -2,8 +2,8 @@
 # shipped layout.  Its README: 3090 lines, the first one incomplete and
 # skipped, so 3089 frames, numbered by position; the 12 sensors sit at
 # 0.08-0.335 m (datasets/sensors/sensomative-backrest.csv).
-f="$SHARED/sensor/sensomative_wheelchair/data/csv_files/user1_s1.csv"
-[ -r "$f" ] || { echo "no sample at $f"; exit 77; }
+f="$SEAT_DATASETS/recordings/sensomative_wheelchair/data/csv_files/user1_s1.csv"
+[ -r "$f" ] || { echo "no sample at $f"; exit 1; }
 seat-tui --dump --size 120x40 --sensor "$f" --frame 5 > s 2> err || { cat err; exit 1; }
 [ -s err ] && { cat err; exit 1; }
 grep -q 'sensor frame 5 (5/3089)' s || { echo "not frame 5 of 3089"; cat s; exit 1; }

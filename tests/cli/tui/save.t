@@ -12,7 +12,7 @@ wait_for 'saved case\.csv'
 [ -s case.csv ] || fail "case.csv not written"
 grep -q '^#case,' case.csv || fail "no case header"
 grep -Eq '^case,tui,normal,140,' case.csv || fail "no case record for 140 deg"
-# DESIGN.md: nine segments and nine forces per case
+# README.md: nine segments and nine forces per case
 [ "$(grep -c '^segment,' case.csv)" = 9 ] || fail "not nine segment records"
 [ "$(grep -c '^force,' case.csv)" = 9 ] || fail "not nine force records"
 grep -q '^ellipse,' case.csv || fail "no ellipse records"
@@ -26,7 +26,7 @@ screen | grep -q 'saved case\.h5' || fail "archive not saved"
 # an archive starts with the HDF5 signature
 [ "$(od -An -c -N4 case.h5 | tr -d ' ')" = '211HDF' ] || fail "case.h5 is not HDF5"
 # the same case both ways: the archive converted back is the stream
-# (DESIGN.md: a stream converted to HDF5 and back is identical)
+# (README.md: a stream converted to HDF5 and back is identical)
 seat-convert -i case.h5 > back.csv || fail "seat-convert cannot read case.h5"
 cmp -s back.csv case.csv || { diff case.csv back.csv | head; fail "archive and stream differ"; }
 
@@ -40,7 +40,7 @@ keys q
 ended
 
 # with a sensor frame shown, a metric record names the frame
-sensor="$SHARED/sensor/sensomative_wheelchair/data/csv_files/user1_s1.csv"
+sensor="$SEAT_DATASETS/recordings/sensomative_wheelchair/data/csv_files/user1_s1.csv"
 if [ -r "$sensor" ]; then
     start TERM=tmux-256color seat-tui --sensor "$sensor" --frame 7
     wait_for 'sensor frame 7 '

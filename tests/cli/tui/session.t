@@ -2,8 +2,8 @@
 # 120 to 150 deg, switch posture, step a sensor frame, resize, quit - and
 # check what the screen shows at each step and that the terminal is restored.
 . "$CASE_DIR/tmux.inc"
-sensor="$SHARED/sensor/pressuRe_exports/inst/extdata/iscan_test.csv"
-[ -r "$sensor" ] || { echo "no sensor sample at $sensor"; exit 77; }
+sensor="$SEAT_DATASETS/recordings/pressuRe_exports/inst/extdata/iscan_test.csv"
+[ -r "$sensor" ] || { echo "no sensor sample at $sensor"; exit 1; }
 
 start TERM=tmux-256color NO_COLOR=1 seat-tui --recline 120 --sensor "$sensor"
 wait_for 'recline   120\.0 deg'
