@@ -1,7 +1,8 @@
 # seatsim - one non-recursive GNU Makefile.
 #   make            build every program into bin/ (installs missing Debian
 #                   packages first, see `make deps`)
-#   make test       unit tests, command-line golden tests, TUI tests
+#   make test       unit tests, command-line golden tests, TUI tests, and
+#                   every command of README.md's ```sh blocks
 #   make run        the main job: the paper's section 3 into results/
 #   make bench      throughput and memory figures
 #   make fuzz       libFuzzer targets on the readers (FUZZ_SECONDS each)
@@ -135,8 +136,10 @@ $(B)/tests/%: tests/unit/%.c $(LIB) tests/unit/check.h $(B)/config.mk
 -include $(LIB_OBJ:.o=.d) $(patsubst %.c,$(B)/objmain/%.d,$(notdir $(MAIN_SRC)))
 
 # --- tests ------------------------------------------------------------------
+# Every command of README.md's ```sh blocks is a test too (README_TEST).
+README_TEST = tests/tools/readme_examples.py
 test check: all $(TESTS) check-layers
-	$(Q)BIN=$(abspath $(BIN)) sh tests/run $(TESTS)
+	$(Q)BIN=$(abspath $(BIN)) sh tests/run $(TESTS) $(README_TEST)
 
 golden: all $(TESTS)
 	$(Q)UPDATE=1 BIN=$(abspath $(BIN)) sh tests/run $(TESTS)
@@ -183,4 +186,4 @@ clean:
 	rm -rf build build-asan bin results/*.tmp
 
 help:
-	@sed -n '2,13p' Makefile
+	@sed -n '2,12p' Makefile
