@@ -12,6 +12,10 @@ trailing backslash, pipe, && or ||, an open quote, or a here-document up to
 its end line); comment lines are skipped.  It must exit 0, or N when its
 last line ends with `# exit N`; and an example that names a file nobody
 made fails whatever its status (its standard error says "No such file").
+A command shown in an indented code block instead (a block whose first line
+starts `seat-NAME `, `make` or `$ `, and that has no `[` of a synopsis;
+each run of lines between blank lines on its own)
+fails: it would not be tested; put it in a ```sh block.
 The commands SKIP names (interactive, or build targets that make test
 itself or CI runs) are listed, with the reason, and not run.
 
@@ -101,6 +105,38 @@ def commands(path):
     return result
 
 
+CMD_RE = re.compile(r"^(\$ |make( |$)|seat-[a-z]+( |$))")
+
+
+def unfenced(path):
+    """[(line, first line)] of indented code blocks that show a command."""
+    out = []
+    lines = open(path, encoding="utf-8").read().split("\n")
+    fenced = False
+    n = 0
+    while n < len(lines):
+        line = lines[n]
+        if line.strip().startswith("```"):
+            fenced = not fenced
+        elif (not fenced and line.startswith("    ") and line.strip()
+              and (n == 0 or lines[n - 1].strip() == "")):
+            # each run of non-blank lines of the block on its own
+            para, first = [], n + 1
+            while n < len(lines) and (lines[n].startswith("    ") or not lines[n].strip()):
+                if lines[n].strip():
+                    if not para:
+                        first = n + 1
+                    para.append(lines[n][4:])
+                if para and (n + 1 == len(lines) or not lines[n + 1].strip()):
+                    if CMD_RE.match(para[0]) and not any("[" in p for p in para):
+                        out.append((first, para[0]))
+                    para = []
+                n += 1
+            continue
+        n += 1
+    return out
+
+
 def skip_reason(text):
     for pat, why in SKIP:
         if re.search(pat, text.strip()):
@@ -162,6 +198,11 @@ def main():
                     tail = open(p, errors="replace").read().splitlines()[-5:]
                     for t in tail:
                         print("    %s: %s" % (stream, t))
+        for line, first in unfenced(readme):
+            failed += 1
+            print("FAIL %s:%d a command in an indented block, so not tested: "
+                  "put it in a ```sh block (or ```text if it is output): %s"
+                  % (name, line, first))
         print("%d passed, %d failed" % (passed, failed))
         return 1 if failed else 0
     finally:
