@@ -216,11 +216,11 @@ int main(void)
     }
     snprintf(dir, sizeof dir, "/tmp/test_ansur2.XXXXXX");
     CHECK(mkdtemp(dir) != NULL);
-    unmeasured_is_proportional();
-    thigh_and_calf_measured();
-    sitting_height_scales_upper_body();
-    percentile_type7();
-    survey_refused();
+    RUN(unmeasured_is_proportional());
+    RUN(thigh_and_calf_measured());
+    RUN(sitting_height_scales_upper_body());
+    RUN(percentile_type7());
+    RUN(survey_refused());
     char path[128];
     snprintf(path, sizeof path, "%s/%s", dir, FMT_ANSUR2_FILE);
     unlink(path);

@@ -248,12 +248,12 @@ static void palette_ends(void)
 int main(void)
 {
     CHECK(mkdtemp(work) != NULL);
-    check_built_png();
-    quoting();
-    names_refused();
-    palette_ends();
+    RUN(check_built_png());
+    RUN(quoting());
+    RUN(names_refused());
+    RUN(palette_ends());
     if (system("command -v gnuplot >/dev/null 2>&1") == 0)
-        gnuplot_figures();
+        RUN(gnuplot_figures());
     else
         printf("no gnuplot: figure tests skipped\n");
     rmdir(work);
