@@ -206,7 +206,7 @@ void fmt_archive_abort(struct fmt_archive *ar)
     ar->tmp = NULL;
     ar_free(ar);
     if (tmp != NULL)
-        unlink(tmp);
+        fmt_tmp_remove(tmp);
     free(tmp);
 }
 
@@ -224,6 +224,10 @@ int fmt_archive_create(struct fmt_archive **out, const char *path,
     if (copy_info(ar, info, e) != 0) {
         fmt_archive_abort(ar);
         return e ? e->code : ERR_NOMEM;
+    }
+    if (fmt_atomic_need_file(path, "an archive", e) != 0) {
+        fmt_archive_abort(ar);
+        return ERR_CANTCREAT;
     }
     if ((ar->tmp = fmt_tmp_name(path)) == NULL) {
         fmt_archive_abort(ar);
@@ -818,9 +822,9 @@ int fmt_archive_commit(struct fmt_archive *ar, struct err *e)
     herr_t closed = H5Fclose(file);
     const char *path = ar->path;
     ar_free(ar);
-    if (closed < 0 || rename(tmp, path) != 0) {
+    if (closed < 0 || fmt_tmp_rename(tmp, path) != 0) {
         int saved = errno;
-        unlink(tmp);
+        fmt_tmp_remove(tmp);
         free(tmp);
         err_set(e, ERR_IO, "cannot write %s: %s", path,
                 closed < 0 ? "HDF5 close failed" : strerror(saved));

@@ -127,6 +127,8 @@ int fmt_stage_open(struct fmt_stage_io *io, const char *in_path,
                               i ? " %s" : "%s", argv[i]);
     io->version = version;
     if (!is_std(out_path) && is_h5_name(out_path)) {
+        if (fmt_atomic_need_file(out_path, "an archive", e) != 0)
+            goto fail;
         if ((io->out = io->h5_stream = tmpfile()) == NULL) {
             err_set(e, ERR_CANTCREAT, "cannot create a temporary file: %s",
                     strerror(errno));

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic.h"
 #include "cli.h"
 #include "compare.h"
 #include "schema.h"
@@ -435,12 +436,13 @@ static int run(struct run *ru, int argc, char **argv, struct err *e)
     int rc = 0;
     if ((in = cli_open_in(o->in, &in_name, e)) == NULL)
         return e->code;
+    struct fmt_atomic file = {"", "", NULL, 0};
     if (o->out) {
-        if ((out = fopen(o->out, "w")) == NULL) {
-            rc = err_set(e, ERR_CANTCREAT, "cannot create %s", o->out);
+        if ((rc = fmt_atomic_open(&file, o->out, e)) != 0) {
             out = NULL;
             goto done;
         }
+        out = file.f;
         out_name = o->out;
     }
     if ((rc = fmt_reader_open(&rd, in, in_name, e)) != 0 ||
@@ -470,8 +472,9 @@ done:
     fmt_reader_close(rd);
     if (in != stdin)
         fclose(in);
-    if (out && out != stdout && fclose(out) != 0 && rc == 0)
-        rc = err_set(e, ERR_IO, "error writing %s", o->out);
+    if (rc == 0 && out && out != stdout)
+        rc = fmt_atomic_commit(&file, e);
+    fmt_atomic_abort(&file);
     return rc;
 }
 

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic.h"
 #include "cli.h"
 #include "compare.h"
 #include "sensor.h"
@@ -187,17 +188,18 @@ int main(int argc, char **argv)
     int rc = sns_open(&s, o.path, &o.so, &e);
     FILE *out = stdout;
     const char *out_name = "<stdout>";
-    if (rc == 0 && o.out && (out = fopen(o.out, "w")) == NULL) {
-        rc = err_set(&e, ERR_CANTCREAT, "cannot create %s", o.out);
-        out = stdout;
-    } else if (o.out)
+    struct fmt_atomic file = {"", "", NULL, 0};
+    if (rc == 0 && o.out && (rc = fmt_atomic_open(&file, o.out, &e)) == 0) {
+        out = file.f;
         out_name = o.out;
+    }
     if (rc == 0)
         rc = run(&o, s, out, out_name, argc, argv, &e);
     sns_close(s);
     sns_layout_free(lay);
-    if (out != stdout && fclose(out) != 0 && rc == 0)
-        rc = err_set(&e, ERR_IO, "error writing %s", o.out);
+    if (rc == 0 && out != stdout)
+        rc = fmt_atomic_commit(&file, &e);
+    fmt_atomic_abort(&file);
     if (rc != 0)
         return cli_report(&e);
     return cli_close_stdout();
