@@ -21,7 +21,7 @@ static const char usage[] =
     "  -o, --output FILE  FILE.h5 or FILE.hdf5: write an archive; any other\n"
     "                     name: a stream; default standard output (a stream)\n"
     "  -h, --help         print this help and exit\n"
-    "      --version      print the version and exit\n"
+    "  -V, --version      print the version and exit\n"
     "\n"
     "Every record and `##` comment is kept, in order.  Numbers of the known\n"
     "kinds' numeric columns are stored as float64 or int64 and printed back\n"
@@ -206,7 +206,7 @@ int main(int argc, char **argv)
     int c;
     cli_init(argv[0]);
     opterr = 0;
-    while ((c = getopt_long(argc, argv, "i:o:h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "i:o:hV", longopts, NULL)) != -1) {
         switch (c) {
         case 'i': in = optarg; break;
         case 'o': out = optarg; break;

@@ -53,7 +53,7 @@ const char pl_usage_run[] =
     "      --progress, --no-progress  force the progress line on or off\n"
     "                         (default: on when stderr is a terminal)\n"
     "  -h, --help             print this help and exit\n"
-    "      --version          print the version and exit\n"
+    "  -V, --version          print the version and exit\n"
     "\n"
     "Exit status: 0 success; 64 usage; 65 a case failed (its error record is\n"
     "in the archive) or bad input; 66 no input; 70 internal; 74 write error;\n"
@@ -124,7 +124,7 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
     o->cell_mm = PL_DEFAULT_CELL_MM;
     o->progress = -1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":i:o:j:nqh", longopts, &idx)) != -1) {
+    while ((c = getopt_long(argc, argv, ":i:o:j:nqhV", longopts, &idx)) != -1) {
         switch (c) {
         case 'i': o->in_path = optarg; break;
         case 'o': o->out_path = optarg; break;
@@ -153,6 +153,7 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         case 'h':
             fputs(is_paper ? pl_usage_paper : pl_usage_run, stdout);
             exit(cli_close_stdout());
+        case 'V':
         case OPT_VERSION: exit(cli_version());
         case OPT_CASE:
             if (is_paper)

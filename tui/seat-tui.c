@@ -55,7 +55,7 @@ static const char usage[] =
     "                      --bench 200x60)\n"
     "  --bench N           time N cycles of model + drawing, print the median\n"
     "  -h, --help          print this help and exit\n"
-    "  --version           print the version and exit\n"
+    "  -V, --version       print the version and exit\n"
     "\n"
     "Keys: Left/Right recline -/+1 deg, PgUp/PgDn -/+10, p posture, t/T tilt,\n"
     "f/F friction, [/] sensor frame, b body, s save (NAME.h5: archive), ? help,\n"
@@ -123,7 +123,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     int c, size_given = 0;
-    while ((c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "hV", longopts, NULL)) != -1) {
         switch (c) {
         case OPT_POSTURE: o->posture = optarg; break;
         case OPT_RECLINE: o->recline_deg = cli_opt_double(optarg, "--recline", 90, 180); break;
@@ -149,6 +149,7 @@ static void parse(int argc, char **argv, struct opts *o)
         case OPT_SIZE: parse_size(optarg, &o->cols, &o->rows); size_given = 1; break;
         case OPT_BENCH: o->bench = cli_opt_long(optarg, "--bench", 1, 1000000); break;
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
+        case 'V':
         case OPT_VERSION: exit(cli_version());
         default: cli_usage_error(NULL);
         }
