@@ -6,7 +6,9 @@
 #   make bench      throughput and memory figures
 #   make fuzz       libFuzzer targets on the readers (FUZZ_SECONDS each)
 #   make asan       rebuild with -fsanitize=address,undefined into build-asan/
-#   make install    PREFIX=/usr/local DESTDIR=
+#   make man        the man pages into build/man (help2man over --help)
+#   make readme     README.md's "Every program's --help" from the programs
+#   make install    PREFIX=/usr/local DESTDIR= (programs, pages, data, docs)
 #   make clean
 # V=1 shows full commands.
 
@@ -14,6 +16,7 @@ PREFIX  ?= /usr/local
 BINDIR  ?= $(PREFIX)/bin
 MANDIR  ?= $(PREFIX)/share/man
 DATADIR ?= $(PREFIX)/share/seatsim
+DOCDIR  ?= $(PREFIX)/share/doc/seatsim
 CC      ?= cc
 CFLAGS  ?= -O2 -g
 B       ?= build
@@ -23,7 +26,7 @@ FUZZ_SECONDS ?= 60
 # Debian/Ubuntu packages the build, the tests and the figures need.
 DEB_PKGS = build-essential pkg-config libcsv-dev libhdf5-dev hdf5-tools \
            zlib1g-dev libgsl-dev libncurses-dev gnuplot-nox tmux valgrind \
-           python3-h5py
+           python3-h5py help2man
 # make fuzz also needs clang and its libFuzzer runtime.
 FUZZ_PKGS = clang libclang-rt-14-dev
 
@@ -60,10 +63,10 @@ ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -DSEAT_DATADIR='"$(DATADIR)"' -f
 LDLIBS_ALL = $(HDF5_LIBS) -lcsv $(GSL_LIBS) $(ZLIB_LIBS) $(CURSES_LIBS) -lm -lpthread
 
 .PHONY: all test check run bench fuzz asan install uninstall clean deps \
-        deps-check help golden calibrate check-layers
+        deps-check help golden calibrate check-layers man readme
 .DELETE_ON_ERROR:
 
-all: $(PROGS)
+all: $(PROGS) man
 
 # --- dependencies -----------------------------------------------------------
 # config.mk records the pkg-config flags; making it first checks that every
@@ -83,7 +86,7 @@ $(B)/config.mk: Makefile
 deps-check:
 	@pkg-config --exists gsl hdf5 zlib ncursesw || { echo "missing: a pkg-config module of gsl hdf5 zlib ncursesw" >&2; exit 1; }
 	@printf '#include <csv.h>\nint main(void){return 0;}\n' | $(CC) -x c - -o /dev/null -lcsv 2>/dev/null || { echo "missing: libcsv (csv.h, -lcsv)" >&2; exit 1; }
-	@for t in h5dump gnuplot tmux; do command -v $$t >/dev/null || { echo "missing: $$t" >&2; exit 1; }; done
+	@for t in h5dump gnuplot tmux help2man; do command -v $$t >/dev/null || { echo "missing: $$t" >&2; exit 1; }; done
 
 deps:
 	@if command -v apt-get >/dev/null 2>&1; then \
@@ -168,16 +171,39 @@ fuzz: $(B)/config.mk
 	$(Q)command -v $(FUZZ_CC) >/dev/null || $(MAKE) -s deps DEB_PKGS="$(FUZZ_PKGS)"
 	$(Q)sh tests/tools/fuzz.sh "$(FUZZ_CC)" "$(FUZZ_SECONDS)" "$(INC) $(GSL_CFLAGS) $(HDF5_CFLAGS)" "$(LDLIBS_ALL)" "$(LIB_SRC)"
 
+# --- manual -----------------------------------------------------------------
+# A page per program from its --help (help2man, docs/man/make-page.sh) and
+# docs/man/seatsim.7 for the stream and the archive.
+MAN1 = $(PROGS:$(BIN)/%=$(B)/man/%.1)
+MAN7 = $(B)/man/seatsim.7
+man: $(MAN1) $(MAN7)
+
+$(B)/man/%.1: $(BIN)/% docs/man/%.h2m docs/man/make-page.sh docs/man/help-filter.sh
+	@mkdir -p $(dir $@)
+	$(Q)sh docs/man/make-page.sh $< $@
+
+$(B)/man/seatsim.7: docs/man/seatsim.7
+	@mkdir -p $(dir $@)
+	$(Q)cp $< $@
+
+readme: $(PROGS)
+	$(Q)sh docs/man/readme-help.sh $(BIN) README.md
+
 # --- install ----------------------------------------------------------------
 install: all
-	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DATADIR)
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 \
+	  $(DESTDIR)$(MANDIR)/man7 $(DESTDIR)$(DATADIR) $(DESTDIR)$(DOCDIR)
 	install -m 755 $(PROGS) $(DESTDIR)$(BINDIR)
-	for m in docs/man/*.1; do [ -f "$$m" ] && install -m 644 "$$m" $(DESTDIR)$(MANDIR)/man1; done; true
+	install -m 644 $(MAN1) $(DESTDIR)$(MANDIR)/man1
+	install -m 644 $(MAN7) $(DESTDIR)$(MANDIR)/man7
 	cp -R datasets/. $(DESTDIR)$(DATADIR)/
+	install -m 644 README.md docs/*.md $(DESTDIR)$(DOCDIR)
+	cp -R docs/img $(DESTDIR)$(DOCDIR)/
 
 uninstall:
 	rm -f $(PROGS:$(BIN)/%=$(DESTDIR)$(BINDIR)/%)
-	rm -rf $(DESTDIR)$(DATADIR)
+	rm -f $(MAN1:$(B)/man/%=$(DESTDIR)$(MANDIR)/man1/%) $(DESTDIR)$(MANDIR)/man7/seatsim.7
+	rm -rf $(DESTDIR)$(DATADIR) $(DESTDIR)$(DOCDIR)
 
 clean:
 	rm -rf build build-asan bin results/*.tmp
