@@ -10,16 +10,28 @@
 #include "archive.h"
 #include "atomic.h"
 #include "cli.h"
+#include "plain_table.h"
 #include "stream.h"
 
 static const char usage[] =
     "usage: seat-convert [-i FILE] [-o FILE]\n"
-    "Convert the seatsim record stream to an HDF5 archive, or back.\n"
+    "       seat-convert --kind KIND [--columns LIST] [--format csv|tsv]\n"
+    "                    [-i FILE] [-o FILE]\n"
+    "Convert the seatsim record stream to an HDF5 archive, or back; or take\n"
+    "one record kind out of either as a plain table.\n"
     "\n"
     "  -i, --input FILE   a stream, or an archive (a file that starts with\n"
     "                     the HDF5 signature); default standard input\n"
     "  -o, --output FILE  FILE.h5 or FILE.hdf5: write an archive; any other\n"
     "                     name: a stream; default standard output (a stream)\n"
+    "  -k, --kind KIND    write only the records of KIND as a plain table:\n"
+    "                     one header row of column names, one row per\n"
+    "                     record, no kind column, no ## lines (for miller,\n"
+    "                     csvkit, pandas, R, a spreadsheet)\n"
+    "  -c, --columns LIST with --kind: these columns, in this order\n"
+    "                     (comma-separated; default all of the kind's)\n"
+    "  -f, --format F     with --kind: csv (RFC 4180, the default) or tsv (a\n"
+    "                     field holding a tab or a line end is refused)\n"
     "  -h, --help         print this help and exit\n"
     "  -V, --version      print the version and exit\n"
     "\n"
@@ -29,11 +41,13 @@ static const char usage[] =
     "output is written under a temporary name and renamed when complete.\n"
     "\n"
     "Exit status: 0 success, 64 usage, 65 bad input data, 66 cannot open\n"
-    "input, 73 cannot create output, 74 I/O error.\n"
+    "input, 73 cannot create output, 74 I/O error.  With --kind, 65 also when\n"
+    "the input has no record of KIND or KIND has no such column.\n"
     "\n"
     "Examples:\n"
     "  seat-convert -i run.csv -o run.h5     stream to archive\n"
-    "  seat-convert -i run.h5 | grep '^force'  archive to stream\n";
+    "  seat-convert -i run.h5 | grep '^force'  archive to stream\n"
+    "  seat-convert -i run.h5 --kind ellipse --columns case,seg,p0_Pa\n";
 
 /* One source of records: a stream or an archive. */
 struct source {
@@ -144,15 +158,29 @@ static int open_source(struct source *s, const char *in, FILE **f,
     return fmt_reader_open(&s->stream, *f, s->name, e);
 }
 
+static int next_record(void *src, const struct fmt_record **rec,
+                       struct err *e)
+{
+    return source_next(src, rec, e);
+}
+
 static int run(const char *in, const char *out, const char *cmdline,
-               struct err *e)
+               const struct fmt_plain_opts *plain, struct err *e)
 {
     struct source s = {NULL, NULL, "<stdin>"};
     struct sink k = {NULL, NULL, NULL, NULL, 0};
     FILE *fin = NULL, *fout = NULL;
     struct fmt_atomic file = {"", "", NULL};
     int rc = open_source(&s, in, &fin, e);
-    if (rc == 0 && out != NULL && cli_is_h5_name(out)) {
+    if (rc == 0 && plain->kind != NULL) {
+        if (out != NULL && strcmp(out, "-") != 0 &&
+            (rc = fmt_atomic_open(&file, out, e)) == 0)
+            fout = file.f;
+        if (rc == 0)
+            rc = fmt_plain_table(next_record, &s, s.name,
+                                 fout ? fout : stdout,
+                                 fout ? out : "<stdout>", plain, e);
+    } else if (rc == 0 && out != NULL && cli_is_h5_name(out)) {
         struct fmt_archive_info info = {"seat-convert", SEAT_VERSION, cmdline,
                                         0, NULL};
         rc = fmt_archive_create(&k.archive, out, &info, e);
@@ -165,7 +193,7 @@ static int run(const char *in, const char *out, const char *cmdline,
             rc = fmt_writer_open(&k.stream, fout ? fout : stdout,
                                  fout ? out : "<stdout>", e);
     }
-    if (rc == 0)
+    if (rc == 0 && plain->kind == NULL)
         rc = convert(&s, &k, e);
     if (k.archive != NULL) {
         if (rc == 0)
@@ -193,6 +221,28 @@ static int run(const char *in, const char *out, const char *cmdline,
     return rc;
 }
 
+/* --kind's companions, checked (usage errors exit 64). */
+static void plain_options(struct fmt_plain_opts *plain, const char *format,
+                          const char *out)
+{
+    struct err e = ERR_INIT;
+    if (plain->kind == NULL && (plain->columns || format))
+        cli_usage_error("--columns and --format go with --kind");
+    if (plain->kind == NULL)
+        return;
+    if (plain->kind[0] == '\0')
+        cli_usage_error("--kind: an empty kind");
+    if (format != NULL && strcmp(format, "tsv") == 0)
+        plain->format = FMT_PLAIN_TSV;
+    else if (format != NULL && strcmp(format, "csv") != 0)
+        cli_usage_error("--format '%s': csv or tsv", format);
+    if (plain->columns && fmt_plain_columns_check(plain->columns, &e) != 0)
+        cli_usage_error("%s", e.msg);
+    if (out != NULL && cli_is_h5_name(out))
+        cli_usage_error("-o %s: --kind writes a plain table, not an archive",
+                        out);
+}
+
 int main(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -200,16 +250,23 @@ int main(int argc, char **argv)
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
+        {"kind", required_argument, NULL, 'k'},
+        {"columns", required_argument, NULL, 'c'},
+        {"format", required_argument, NULL, 'f'},
         {NULL, 0, NULL, 0},
     };
-    const char *in = NULL, *out = NULL;
+    const char *in = NULL, *out = NULL, *format = NULL;
+    struct fmt_plain_opts plain = {NULL, NULL, FMT_PLAIN_CSV};
     int c;
     cli_init(argv[0]);
     opterr = 0;
-    while ((c = getopt_long(argc, argv, "i:o:hV", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "i:o:hVk:c:f:", longopts, NULL)) != -1) {
         switch (c) {
         case 'i': in = optarg; break;
         case 'o': out = optarg; break;
+        case 'k': plain.kind = optarg; break;
+        case 'c': plain.columns = optarg; break;
+        case 'f': format = optarg; break;
         case 'h': fputs(usage, stdout); return cli_close_stdout();
         case 'V': return cli_version();
         default:
@@ -221,10 +278,11 @@ int main(int argc, char **argv)
     }
     if (optind < argc)
         cli_usage_error("unexpected argument '%s'", argv[optind]);
+    plain_options(&plain, format, out);
     char cmdline[4096];
     cli_command_line(argc, argv, cmdline, sizeof cmdline);
     struct err e = ERR_INIT;
-    if (run(in, out, cmdline, &e) != 0) {
+    if (run(in, out, cmdline, &plain, &e) != 0) {
         return cli_report(&e);
     }
     return cli_close_stdout();

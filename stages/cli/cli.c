@@ -205,11 +205,16 @@ const char *cli_datasets_dir(void)
         char *slash = strrchr(exe, '/');
         if (slash != NULL) {
             *slash = '\0';
-            snprintf(dir, sizeof dir, "%.*s/../datasets", PATH_MAX - 16, exe);
-            char probe[PATH_MAX + 32];
-            snprintf(probe, sizeof probe, "%s/bodies.csv", dir);
-            if (access(probe, R_OK) == 0)
-                return dir;
+            static const char *const beside[] = {"../datasets",
+                                                 "../share/seatsim"};
+            for (size_t i = 0; i < sizeof beside / sizeof beside[0]; i++) {
+                snprintf(dir, sizeof dir, "%.*s/%s", PATH_MAX - 32, exe,
+                         beside[i]);
+                char probe[PATH_MAX + 32];
+                snprintf(probe, sizeof probe, "%s/bodies.csv", dir);
+                if (access(probe, R_OK) == 0)
+                    return dir;
+            }
         }
     }
     snprintf(dir, sizeof dir, "%s", SEAT_DATADIR);

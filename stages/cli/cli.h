@@ -62,7 +62,9 @@ int cli_is_hdf5(const char *path);
 int cli_is_h5_name(const char *path);
 
 /* The datasets folder: $SEAT_DATASETS if set, else ../datasets beside the
- * running executable (a build tree), else the installed SEAT_DATADIR. */
+ * running executable (a build tree), else ../share/seatsim beside it (an
+ * installed tree, wherever it was copied), else the compiled-in
+ * SEAT_DATADIR. */
 const char *cli_datasets_dir(void);
 
 /* datasets folder + "/" + rel into buf (size n); returns buf. */
