@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "archive.h"
+#include "atomic.h"
 #include "cli.h"
 #include "schema.h"
 #include "stream.h"
@@ -93,12 +94,13 @@ out:
 
 static int save_stream(const struct tui *t, const char *path, struct err *e)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return err_set(e, ERR_CANTCREAT, "cannot create '%s'", path);
-    int rc = write_records(t, f, path, e);
-    if (fclose(f) != 0 && rc == 0)
-        rc = err_set(e, ERR_IO, "cannot write '%s'", path);
+    struct fmt_atomic out;
+    int rc = fmt_atomic_open(&out, path, e);
+    if (rc == 0)
+        rc = write_records(t, out.f, path, e);
+    if (rc == 0)
+        return fmt_atomic_commit(&out, e);
+    fmt_atomic_abort(&out);
     return rc;
 }
 
