@@ -221,15 +221,15 @@ int main(void)
         printf("mkdtemp: %s\n0 passed, 1 failed\n", strerror(errno));
         return 1;
     }
-    own_handler_kept(); /* first: before any handler is installed */
-    regular_file_replaced_at_commit();
-    fifo_written_straight();
-    link_followed();
-    directory_refused();
+    RUN(own_handler_kept()); /* first: before any handler is installed */
+    RUN(regular_file_replaced_at_commit());
+    RUN(fifo_written_straight());
+    RUN(link_followed());
+    RUN(directory_refused());
     int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
     for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
-        signal_removes(sigs[i], 0);
-        signal_removes(sigs[i], 1);
+        RUN(signal_removes(sigs[i], 0));
+        RUN(signal_removes(sigs[i], 1));
     }
     rmdir(dir);
     return check_done();

@@ -1,7 +1,5 @@
-# PENDING until the figures branch (formats/gnuplot.c writing every PNG
-# through fmt_atomic) is merged; then rename to png-special.t.  Today
-# formats/map_out.c renames its own "PATH.tmpXXXXXX" over PATH, which would
-# replace a device.  Only nodes made here are used, never /dev/null itself.
+# Every PNG goes through formats/gnuplot.c and fmt_atomic.  Only nodes made
+# here are used, never /dev/null itself.
 #
 # seat-map --png and seat-material --png onto a character device and a FIFO
 # leave them what they were (issue 11); onto a link to a regular file, the
@@ -15,10 +13,10 @@ if mknod null c 1 3 2>/dev/null; then
     [ "$(kind null)" = "character special file 1,3" ] || fail "seat-map: null became $(kind null)"
 fi
 mkfifo fifo
-od -An -c -N 4 fifo > head.txt & reader=$!
+cat fifo > got.png & reader=$!
 seat-map --png fifo -i s.csv || fail "seat-map --png fifo: status $?"
 wait $reader
-grep -q 'P   N   G' head.txt || fail "the FIFO's reader got no PNG: $(cat head.txt)"
+head -c 4 got.png | od -An -c | grep -q 'P   N   G' || fail "the FIFO's reader got no PNG"
 [ "$(kind fifo)" = "fifo 0,0" ] || fail "fifo became $(kind fifo)"
 mkdir real; echo old > real/fig.png; ln -s real/fig.png link.png
 seat-map --png link.png -i s.csv || fail "seat-map --png link"
