@@ -9,8 +9,13 @@
  *   /records/_comments    the `##` comments' text, in order
  *
  * Column types come from the schemas (fmt_field_lookup): FMT_DBL float64
- * (missing = NaN), FMT_INT int64 (missing = INT64_MIN, the fill value), text
- * and every column of a kind without a schema a fixed-length string.  The
+ * (missing = NaN), FMT_INT int64 (missing = INT64_MIN), both with that
+ * _FillValue; text and every column of a kind without a schema a
+ * variable-length UTF-8 string.  Every column has long_name, numbers units.
+ * At commit each kind's columns get the dimension of its rows (named as
+ * the kind's group: /records/case/case, a dimension without values unless
+ * a column has that name), the tables of /records their own, and the root
+ * the netCDF/CF attributes, so the archive is also a netCDF-4 file.  The
  * file is written under ".NAME.tmp.PID" beside NAME and renamed by commit. */
 #include "archive.h"
 #include "atomic.h"
@@ -30,6 +35,12 @@
 #include "archive_maps.h"
 #include "csvline.h"
 
+#define AR_HISTORY_MAX 65536 /* bytes of provenance lines kept in history */
+#define AR_REFERENCES                                                      \
+    "Liu Y, Ji J, Zhong X, Xi J. Analysis and Modeling of Human-Seat "     \
+    "Interaction Using Bio and Contact Mechanics. Department of Aerospace " \
+    "Engineering, Ryerson University."
+
 struct ar_kind {
     char *name;
     hid_t group;
@@ -37,6 +48,9 @@ struct ar_kind {
     struct ar_col *cols;
     char **col_names;   /* stream name of each column */
     size_t n_cols, cap_cols;
+    long units_col;     /* the column named "units", or -1 */
+    char *row_units;    /* its one value so far (NULL: none yet) */
+    int units_mixed;    /* rows name different units */
 };
 
 struct ar_variant {
@@ -70,6 +84,8 @@ struct fmt_archive {
     struct ar_maps maps;
     struct ar_zip *zip;  /* compressing threads, or NULL */
     char created[32];
+    char *history;       /* the stream's provenance lines, bounded */
+    size_t history_len;
     char *program, *version, *command_line;
     size_t n_inputs;
     char **input_paths;
@@ -79,7 +95,7 @@ struct fmt_archive {
 static void hdf5_quiet(void)
 {
     static int done;
-    if (!done) {
+    if (!done && !getenv("AR_DEBUG")) {
         H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
         done = 1;
     }
@@ -175,6 +191,7 @@ static void ar_free(struct fmt_archive *ar)
         free(k->cols);
         free(k->col_names);
         free(k->name);
+        free(k->row_units);
     }
     free(ar->kinds);
     for (size_t i = 0; i < ar->n_variants; i++) {
@@ -194,6 +211,7 @@ static void ar_free(struct fmt_archive *ar)
     free(ar->program);
     free(ar->version);
     free(ar->command_line);
+    free(ar->history);
     free(ar->tmp);
     free(ar);
 }
@@ -229,9 +247,18 @@ int fmt_archive_create(struct fmt_archive **out, const char *path,
         fmt_archive_abort(ar);
         return err_set(e, ERR_NOMEM, "out of memory");
     }
+    /* 1.10 file format: checksums on all metadata (object headers, chunk
+     * indexes); creation order tracked at the root as netCDF-4 wants */
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
-    ar->file = H5Fcreate(ar->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+    H5Pset_link_creation_order(fcpl, H5P_CRT_ORDER_TRACKED |
+                                         H5P_CRT_ORDER_INDEXED);
+    H5Pset_attr_creation_order(fcpl, H5P_CRT_ORDER_TRACKED |
+                                         H5P_CRT_ORDER_INDEXED);
+    ar->file = H5Fcreate(ar->tmp, H5F_ACC_TRUNC, fcpl, fapl);
+    H5Pclose(fcpl);
     H5Pclose(fapl);
     if (ar->file < 0) {
         int saved = errno;
@@ -245,9 +272,13 @@ int fmt_archive_create(struct fmt_archive **out, const char *path,
     }
     ar->records = ar_group_create(ar->file, "records");
     if (ar->records < 0 ||
-        ar_col_init(&ar->order, ar->records, "_order", AR_U16, NULL, e) ||
+        ar_col_init(&ar->order, ar->records, "_order", AR_U16, "1", e) ||
+        ar_col_describe(&ar->order, "what each line of the stream is: 0 a "
+                        "comment, k a record of header k-1", e) ||
         ar_col_init(&ar->comments, ar->records, "_comments", AR_STR, NULL,
-                    e)) {
+                    e) ||
+        ar_col_describe(&ar->comments, "the stream's ## comments, in order",
+                        e)) {
         fmt_archive_abort(ar);
         err_set(e, ERR_IO, "cannot write");
         err_at(e, path, 0);
@@ -282,6 +313,7 @@ static long kind_add(struct fmt_archive *ar, const char *name, struct err *e)
     struct ar_kind *k = &ar->kinds[ar->n_kinds];
     memset(k, 0, sizeof *k);
     k->group = -1;
+    k->units_col = -1;
     char *link = ar_escape(name);
     if ((k->name = dupstr(name)) == NULL || link == NULL) {
         free(link);
@@ -323,11 +355,21 @@ static long col_add(struct fmt_archive *ar, struct ar_kind *k,
     }
     struct ar_col *c = &k->cols[k->n_cols];
     enum ar_type t = ar_type_of(k->name, name);
+    /* a number without a unit in its schema is in the unit of its row's
+     * `units` column (frame's sum, peak, mean): set at commit */
     const char *u = fmt_units_lookup(k->name, name);
     if (u != NULL && (*u == '\0' || t == AR_STR))
         u = NULL;
-    if (ar_col_init(c, k->group, link, t, u, e) != 0)
+    char what[1200];
+    snprintf(what, sizeof what, "%.500s of the %.500s records", name,
+             k->name);
+    if (ar_col_init(c, k->group, link, t, u, e) != 0 ||
+        ar_col_describe(c, what, e) != 0) {
+        ar_col_fini(c);
         return -(long)ERR_NOMEM;
+    }
+    if (t == AR_STR && strcmp(name, "units") == 0 && k->units_col < 0)
+        k->units_col = (long)k->n_cols;
     c->zip = ar->zip;
     k->room = 0; /* look at every column before the next row */
     if ((k->col_names[k->n_cols] = dupstr(name)) == NULL) {
@@ -518,6 +560,25 @@ static int put_text(struct ar_col *c, const char *s, const char *kind,
     return err_set(e, ERR_INTERNAL, "bad column type");
 }
 
+/* A provenance comment ("## seat-forces 0.1.0 ...") goes into history. */
+static void note_history(struct fmt_archive *ar, const char *text)
+{
+    while (*text == ' ')
+        text++;
+    size_t n = strlen(text);
+    if (strncmp(text, "seat-", 5) != 0 ||
+        ar->history_len + n + 2 > AR_HISTORY_MAX)
+        return;
+    char *h = realloc(ar->history, ar->history_len + n + 2);
+    if (h == NULL)
+        return; /* history is a courtesy: the comment itself is kept */
+    memcpy(h + ar->history_len, text, n);
+    h[ar->history_len + n] = '\n';
+    h[ar->history_len + n + 1] = '\0';
+    ar->history = h;
+    ar->history_len += n + 1;
+}
+
 static int put_comment(struct fmt_archive *ar, const char *text,
                        struct err *e)
 {
@@ -530,6 +591,26 @@ static int put_comment(struct fmt_archive *ar, const char *text,
         ar_col_put_str(&ar->comments, text, strlen(text), e) != 0)
         return e ? e->code : ERR_NOMEM;
     ar_col_put_u16(&ar->order, 0);
+    note_history(ar, text);
+    return 0;
+}
+
+/* After a row of k: note the unit its `units` column names. */
+static int note_units(struct ar_kind *k, struct err *e)
+{
+    if (k->units_col < 0 || k->units_mixed)
+        return 0;
+    const struct ar_col *c = &k->cols[k->units_col];
+    if (c->n == 0)
+        return 0;
+    size_t len = c->v.len[c->n - 1];
+    const char *s = c->arena + c->arena_len - len - 1;
+    if (k->row_units == NULL) {
+        if ((k->row_units = dupstr(s)) == NULL)
+            return err_set(e, ERR_NOMEM, "out of memory");
+    } else if (strcmp(k->row_units, s) != 0) {
+        k->units_mixed = 1;
+    }
     return 0;
 }
 
@@ -566,7 +647,7 @@ int fmt_archive_put_record(struct fmt_archive *ar,
         }
     }
     ar_col_put_u16(&ar->order, (uint16_t)(vi + 1));
-    return 0;
+    return note_units(k, e);
 }
 
 /* --- the struct fast path -------------------------------------------------- */
@@ -681,7 +762,7 @@ int fmt_archive_put_struct(struct fmt_archive *ar, const struct fmt_schema *s,
         return rc;
     }
     ar_col_put_u16(&ar->order, (uint16_t)(vi + 1));
-    return 0;
+    return note_units(k, e);
 }
 
 /* --- maps and frames ------------------------------------------------------- */
@@ -710,8 +791,12 @@ int fmt_archive_put_frame(struct fmt_archive *ar,
 static int write_headers(struct fmt_archive *ar, struct err *e)
 {
     struct ar_col hc;
-    if (ar_col_init(&hc, ar->records, "_headers", AR_STR, NULL, e) != 0)
+    if (ar_col_init(&hc, ar->records, "_headers", AR_STR, NULL, e) != 0 ||
+        ar_col_describe(&hc, "the stream's headers, KIND,col,... as CSV",
+                        e) != 0) {
+        ar_col_fini(&hc);
         return e ? e->code : ERR_NOMEM;
+    }
     char *buf = NULL;
     size_t len = 0, cap = 0;
     int rc = ar_col_reserve(&hc, e);
@@ -732,15 +817,43 @@ static int write_headers(struct fmt_archive *ar, struct err *e)
     }
     if (rc == 0)
         rc = ar_col_flush(&hc, e);
+    if (rc == 0 && ar_dim_self(hc.dset, "_headers") != 0)
+        rc = err_set(e, ERR_IO, "cannot write /records/_headers");
     free(buf);
     ar_col_fini(&hc);
     return rc;
 }
 
+/* The netCDF / CF attributes of the root (history: the provenance lines
+ * of the stream, then this run's). */
+static int write_cf_attrs(struct fmt_archive *ar)
+{
+    hid_t f = ar->file;
+    char title[512], source[512];
+    snprintf(title, sizeof title, "seatsim archive written by %.200s",
+             ar->program);
+    snprintf(source, sizeof source, "seatsim %.200s %.200s", ar->program,
+             ar->version);
+    size_t n = ar->history_len + strlen(ar->command_line) + 128;
+    char *history = malloc(n);
+    if (history == NULL)
+        return -1;
+    snprintf(history, n, "%s%s: %s", ar->history ? ar->history : "",
+             ar->created, ar->command_line);
+    int bad = ar_attr_str(f, "Conventions", "CF-1.10") ||
+              ar_attr_str(f, "title", title) ||
+              ar_attr_str(f, "history", history) ||
+              ar_attr_str(f, "source", source) ||
+              ar_attr_str(f, "references", AR_REFERENCES);
+    free(history);
+    return bad ? -1 : 0;
+}
+
 static int write_root_attrs(struct fmt_archive *ar)
 {
     hid_t f = ar->file;
-    int bad = ar_attr_str(f, "format", AR_FORMAT) ||
+    int bad = write_cf_attrs(ar) ||
+              ar_attr_str(f, "format", AR_FORMAT) ||
               ar_attr_long(f, "format_version", AR_FORMAT_VERSION) ||
               ar_attr_str(f, "program", ar->program) ||
               ar_attr_str(f, "program_version", ar->version) ||
@@ -769,6 +882,48 @@ static int write_root_attrs(struct fmt_archive *ar)
     return bad ? -1 : 0;
 }
 
+/* Units of the numbers whose schema gives none: the one unit the kind's
+ * `units` column names (UDUNITS spelling), "1" for a kind without one;
+ * rows naming different units leave the attribute out and say so. */
+static int kind_units(struct ar_kind *k)
+{
+    const char *u = k->units_col < 0 ? "1"
+                    : k->units_mixed || k->row_units == NULL
+                        ? NULL
+                        : ar_udunits(k->row_units);
+    for (size_t j = 0; j < k->n_cols; j++) {
+        struct ar_col *c = &k->cols[j];
+        if (c->type == AR_STR || c->units != NULL)
+            continue;
+        if (u != NULL ? ar_attr_str(c->dset, "units", u)
+                      : ar_attr_str(c->dset, "comment", "in the unit of "
+                                    "each row's units column"))
+            return -1;
+    }
+    return 0;
+}
+
+/* The dimension of k's rows, named as k's group (a column of that name is
+ * its coordinate variable), attached to every column. */
+static int kind_dims(struct ar_kind *k)
+{
+    char *name = ar_escape(k->name);
+    if (name == NULL)
+        return -1;
+    long self = col_find(k, name);
+    hsize_t rows = k->n_cols ? ar_col_rows(&k->cols[0]) : 0;
+    hid_t dim = self >= 0 ? k->cols[self].dset
+                          : ar_dim_create(k->group, name, rows);
+    int bad = dim < 0 || (self >= 0 && ar_dim_self(dim, name) != 0);
+    free(name);
+    for (size_t j = 0; !bad && j < k->n_cols; j++)
+        if ((long)j != self)
+            bad = ar_dim_attach(k->cols[j].dset, dim, 0);
+    if (self < 0 && dim >= 0)
+        H5Dclose(dim);
+    return bad ? -1 : 0;
+}
+
 static int flush_all(struct fmt_archive *ar, struct err *e)
 {
     for (size_t i = 0; i < ar->n_kinds; i++) {
@@ -784,7 +939,8 @@ static int flush_all(struct fmt_archive *ar, struct err *e)
             }
         }
         int bad = ar_attr_strv(k->group, "columns", k->n_cols, links) ||
-                  ar_attr_str(k->group, "kind", k->name);
+                  ar_attr_str(k->group, "kind", k->name) ||
+                  kind_units(k) || kind_dims(k);
         free(links);
         if (bad)
             return err_set(e, ERR_IO, "cannot write the attributes of '%s'",
@@ -794,6 +950,9 @@ static int flush_all(struct fmt_archive *ar, struct err *e)
         ar_col_flush(&ar->comments, e) != 0 || write_headers(ar, e) != 0 ||
         ar_maps_finish(&ar->maps, e) != 0)
         return e ? e->code : ERR_IO;
+    if (ar_dim_self(ar->order.dset, "_order") != 0 ||
+        ar_dim_self(ar->comments.dset, "_comments") != 0)
+        return err_set(e, ERR_IO, "cannot write the dimensions of /records");
     if (ar_zip_drain(ar->zip) != 0)
         return err_set(e, ERR_IO, "cannot write a compressed chunk");
     if (write_root_attrs(ar) != 0)

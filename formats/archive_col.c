@@ -1,16 +1,19 @@
 /* archive_col.c - one column of the archive: an in-memory buffer appended
  * to an extendible 1-D dataset a chunk at a time (archive_int.h).
  *
- * Text columns are fixed-length, NUL-terminated strings: they compress (a
- * variable-length string lives in HDF5's global heap, outside the chunk and
- * its filters), write fast, and h5py reads them as bytes.  The width is set
- * at the first flush to the longest string so far plus its NUL, rounded up
- * to a power of two (at least 8); a longer string later widens the dataset once (copied block by block
- * into a new dataset of the larger type), so widths double at most
- * log2(FMT_LINE_MAX) times. */
+ * Text columns are variable-length UTF-8 strings (netCDF-4's NC_STRING):
+ * netCDF-C, xarray and h5py read them as text.  Their bytes live in HDF5's
+ * global heap, outside the chunk, so they are neither compressed nor
+ * covered by the chunk's Fletcher32 checksum (the chunk holds their heap
+ * references; HDF5 refuses filters on them) and are checked by their
+ * text_crc32 attribute instead.  Every other dataset is chunked with
+ * shuffle, deflate and Fletcher32; every one tracks its attributes' creation order (netCDF-4 needs it) and
+ * carries long_name, units (numbers) and _FillValue (numbers that can be
+ * missing). */
 #include "archive_int.h"
 
 #include <math.h>
+#include <zlib.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +56,19 @@ hid_t ar_str_type(size_t w)
     return t;
 }
 
+hid_t ar_vlen_str_type(void)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    if (t < 0)
+        return -1;
+    if (H5Tset_size(t, H5T_VARIABLE) < 0 ||
+        H5Tset_cset(t, H5T_CSET_UTF8) < 0) {
+        H5Tclose(t);
+        return -1;
+    }
+    return t;
+}
+
 hid_t ar_group_create(hid_t loc, const char *name)
 {
     hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
@@ -60,9 +76,28 @@ hid_t ar_group_create(hid_t loc, const char *name)
         return -1;
     H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED |
                                          H5P_CRT_ORDER_INDEXED);
+    H5Pset_attr_creation_order(gcpl, H5P_CRT_ORDER_TRACKED |
+                                         H5P_CRT_ORDER_INDEXED);
     hid_t g = H5Gcreate2(loc, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
     H5Pclose(gcpl);
     return g;
+}
+
+hid_t ar_dcpl(int chunked, int rank, const hsize_t *chunk)
+{
+    hid_t p = H5Pcreate(H5P_DATASET_CREATE);
+    if (p < 0)
+        return -1;
+    int bad = H5Pset_attr_creation_order(p, H5P_CRT_ORDER_TRACKED |
+                                                H5P_CRT_ORDER_INDEXED) < 0;
+    if (!bad && chunked)
+        bad = H5Pset_chunk(p, rank, chunk) < 0 || H5Pset_shuffle(p) < 0 ||
+              H5Pset_deflate(p, AR_DEFLATE) < 0 || H5Pset_fletcher32(p) < 0;
+    if (bad) {
+        H5Pclose(p);
+        return -1;
+    }
+    return p;
 }
 
 int ar_col_init(struct ar_col *c, hid_t loc, const char *link,
@@ -77,6 +112,16 @@ int ar_col_init(struct ar_col *c, hid_t loc, const char *link,
     if ((c->link = malloc(n)) == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
     memcpy(c->link, link, n);
+    return 0;
+}
+
+int ar_col_describe(struct ar_col *c, const char *long_name, struct err *e)
+{
+    free(c->long_name);
+    size_t n = strlen(long_name) + 1;
+    if ((c->long_name = malloc(n)) == NULL)
+        return err_set(e, ERR_NOMEM, "out of memory");
+    memcpy(c->long_name, long_name, n);
     return 0;
 }
 
@@ -113,14 +158,18 @@ hsize_t ar_col_rows(const struct ar_col *c)
     return c->n_file + c->n;
 }
 
+/* The arena holds each string with its NUL, so a flush hands HDF5
+ * pointers into it. */
 int ar_col_put_str(struct ar_col *c, const char *s, size_t len,
                    struct err *e)
 {
-    if (len > UINT32_MAX)
+    if (len >= UINT32_MAX)
         return err_set(e, ERR_DATA, "a text of %zu bytes is too long", len);
-    if (c->arena_len + len > c->arena_cap) {
+    if (memchr(s, '\0', len) != NULL)
+        return err_set(e, ERR_DATA, "a text holds a NUL byte");
+    if (c->arena_len + len + 1 > c->arena_cap) {
         size_t cap = c->arena_cap ? c->arena_cap : 4096;
-        while (cap < c->arena_len + len)
+        while (cap < c->arena_len + len + 1)
             cap *= 2;
         char *a = realloc(c->arena, cap);
         if (a == NULL)
@@ -130,10 +179,23 @@ int ar_col_put_str(struct ar_col *c, const char *s, size_t len,
     }
     if (len > 0)
         memcpy(c->arena + c->arena_len, s, len);
-    c->arena_len += len;
+    c->arena[c->arena_len + len] = '\0';
+    if (ar_col_rows(c) % AR_CRC_ROWS == 0) {
+        if (c->n_crc == c->cap_crc) {
+            size_t cap = c->cap_crc ? 2 * c->cap_crc : 16;
+            uint32_t *p = realloc(c->crc, cap * sizeof *p);
+            if (p == NULL)
+                return err_set(e, ERR_NOMEM, "out of memory");
+            c->crc = p;
+            c->cap_crc = cap;
+        }
+        c->crc[c->n_crc++] = (uint32_t)crc32(0L, Z_NULL, 0);
+    }
+    c->crc_before = c->crc[c->n_crc - 1];
+    c->crc[c->n_crc - 1] = (uint32_t)crc32(
+        c->crc_before, (const Bytef *)c->arena + c->arena_len, (uInt)len + 1);
+    c->arena_len += len + 1;
     c->v.len[c->n++] = (uint32_t)len;
-    if (len > c->maxlen)
-        c->maxlen = len;
     return 0;
 }
 
@@ -142,53 +204,59 @@ void ar_col_unput(struct ar_col *c)
     if (c->n == 0)
         return;
     c->n--;
-    if (c->type == AR_STR)
-        c->arena_len -= c->v.len[c->n];
+    if (c->type == AR_STR) {
+        c->arena_len -= c->v.len[c->n] + 1;
+        if (ar_col_rows(c) % AR_CRC_ROWS == 0)
+            c->n_crc--; /* the string had opened a block */
+        else
+            c->crc[c->n_crc - 1] = c->crc_before;
+    }
 }
 
-static hid_t file_type(const struct ar_col *c, size_t w)
+static hid_t file_type(const struct ar_col *c)
 {
     switch (c->type) {
     case AR_DBL: return H5Tcopy(H5T_IEEE_F64LE);
     case AR_INT: return H5Tcopy(H5T_STD_I64LE);
     case AR_U16: return H5Tcopy(H5T_STD_U16LE);
-    case AR_STR: return ar_str_type(w);
+    case AR_STR: return ar_vlen_str_type();
     }
     return -1;
 }
 
-static hid_t mem_type(const struct ar_col *c, size_t w)
+static hid_t mem_type(const struct ar_col *c)
 {
     switch (c->type) {
     case AR_DBL: return H5Tcopy(H5T_NATIVE_DOUBLE);
     case AR_INT: return H5Tcopy(H5T_NATIVE_INT64);
     case AR_U16: return H5Tcopy(H5T_NATIVE_UINT16);
-    case AR_STR: return ar_str_type(w);
+    case AR_STR: return ar_vlen_str_type();
     }
     return -1;
 }
 
-static size_t pow2_at_least(size_t n, size_t lo)
+/* The column's attributes: long_name, units, _FillValue (of the
+ * dataset's own type, as netCDF wants it). */
+static int col_attrs(const struct ar_col *c, hid_t d)
 {
-    size_t w = lo;
-    while (w < n)
-        w *= 2;
-    return w;
+    if (c->long_name != NULL && ar_attr_str(d, "long_name", c->long_name))
+        return -1;
+    if (c->units != NULL && ar_attr_str(d, "units", c->units) < 0)
+        return -1;
+    if (c->type == AR_DBL)
+        return ar_attr_fill(d, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                            &(double){NAN});
+    if (c->type == AR_INT)
+        return ar_attr_fill(d, H5T_STD_I64LE, H5T_NATIVE_INT64,
+                            &(int64_t){AR_INT_MISSING});
+    return 0;
 }
 
-/* Create an empty dataset name under c->loc of file type ftype (width w
- * for strings), with its units attribute; rows: what the first flush holds. */
-static hid_t dset_create(struct ar_col *c, const char *name, hid_t ftype,
-                         size_t w, hsize_t rows)
+/* Create the column's empty dataset with its attributes; rows: what the
+ * first flush holds. */
+static hid_t dset_create(struct ar_col *c, hid_t ftype, hsize_t rows)
 {
     hsize_t dims = 0, maxdims = H5S_UNLIMITED, chunk = AR_ROWS;
-    if (c->type == AR_STR) {
-        chunk = AR_CHUNK_BYTES / w;
-        if (chunk < 1)
-            chunk = 1;
-        if (chunk > AR_ROWS)
-            chunk = AR_ROWS;
-    }
     /* a small column (the whole of it is in the first flush) gets a small
      * chunk, so a small archive stays small */
     hsize_t fit = 64;
@@ -197,12 +265,13 @@ static hid_t dset_create(struct ar_col *c, const char *name, hid_t ftype,
     if (fit < chunk)
         chunk = fit;
     hid_t space = H5Screate_simple(1, &dims, &maxdims);
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    hid_t dcpl = ar_dcpl(1, 1, &chunk);
     hid_t d = -1;
     if (space < 0 || dcpl < 0)
         goto out;
-    if (H5Pset_chunk(dcpl, 1, &chunk) < 0 || H5Pset_shuffle(dcpl) < 0 ||
-        H5Pset_deflate(dcpl, AR_DEFLATE) < 0)
+    /* HDF5 refuses Fletcher32 on variable-length data (and would not
+     * compress it): text is checked by text_crc32 instead */
+    if (c->type == AR_STR && H5Premove_filter(dcpl, H5Z_FILTER_ALL) < 0)
         goto out;
     if (c->type == AR_DBL) {
         double nan = NAN;
@@ -216,13 +285,13 @@ static hid_t dset_create(struct ar_col *c, const char *name, hid_t ftype,
     hid_t dapl = H5Pcreate(H5P_DATASET_ACCESS);
     if (dapl >= 0)
         H5Pset_chunk_cache(dapl, 0, 0, 1.0);
-    d = H5Dcreate2(c->loc, name, ftype, space, H5P_DEFAULT, dcpl,
+    d = H5Dcreate2(c->loc, c->link, ftype, space, H5P_DEFAULT, dcpl,
                    dapl >= 0 ? dapl : H5P_DEFAULT);
     if (d >= 0)
         c->chunk = chunk;
     if (dapl >= 0)
         H5Pclose(dapl);
-    if (d >= 0 && c->units != NULL && ar_attr_str(d, "units", c->units) < 0) {
+    if (d >= 0 && col_attrs(c, d) != 0) {
         H5Dclose(d);
         d = -1;
     }
@@ -263,64 +332,18 @@ static int io_fail(const struct ar_col *c, struct err *e)
                    c->link);
 }
 
-/* Copy the column's dataset into one of width w and replace it. */
-static int widen(struct ar_col *c, size_t w, struct err *e)
+/* Pointers to the buffered strings (NUL-terminated in the arena). */
+static const char **str_ptrs(const struct ar_col *c)
 {
-    static const char tmp_name[] = "%widen";
-    hid_t ft = ar_str_type(w);
-    hid_t nd = ft < 0 ? -1 : dset_create(c, tmp_name, ft, w, c->n_file + c->n);
-    hsize_t block = AR_CHUNK_BYTES / w ? AR_CHUNK_BYTES / w : 1;
-    char *buf = malloc((size_t)block * w);
-    int rc = -1;
-    if (nd < 0 || buf == NULL)
-        goto out;
-    for (hsize_t at = 0; at < c->n_file; at += block) {
-        hsize_t n = c->n_file - at < block ? c->n_file - at : block;
-        hid_t fs = H5Dget_space(c->dset);
-        hid_t ms = H5Screate_simple(1, &n, NULL);
-        herr_t r = H5Sselect_hyperslab(fs, H5S_SELECT_SET, &at, NULL, &n,
-                                       NULL);
-        if (r >= 0)
-            r = H5Dread(c->dset, ft, ms, fs, H5P_DEFAULT, buf);
-        H5Sclose(fs);
-        H5Sclose(ms);
-        if (r < 0 || dset_append(nd, at, n, ft, buf) != 0)
-            goto out;
-    }
-    H5Dclose(c->dset);
-    c->dset = -1;
-    if (H5Ldelete(c->loc, c->link, H5P_DEFAULT) < 0 ||
-        H5Lmove(c->loc, tmp_name, c->loc, c->link, H5P_DEFAULT,
-                H5P_DEFAULT) < 0)
-        goto out;
-    c->dset = nd;
-    nd = -1;
-    c->width = w;
-    rc = 0;
-out:
-    free(buf);
-    if (nd >= 0) {
-        H5Dclose(nd);
-        H5Ldelete(c->loc, tmp_name, H5P_DEFAULT);
-    }
-    if (ft >= 0)
-        H5Tclose(ft);
-    return rc == 0 ? 0 : io_fail(c, e);
-}
-
-/* The buffered strings laid out at width w, NUL-padded. */
-static char *str_block(const struct ar_col *c, size_t w)
-{
-    char *b = calloc(c->n ? c->n : 1, w);
-    if (b == NULL)
+    const char **p = malloc((c->n ? c->n : 1) * sizeof *p);
+    if (p == NULL)
         return NULL;
     size_t at = 0;
     for (size_t i = 0; i < c->n; i++) {
-        if (c->v.len[i] > 0)
-            memcpy(b + i * w, c->arena + at, c->v.len[i]);
-        at += c->v.len[i];
+        p[i] = c->arena + at;
+        at += c->v.len[i] + 1;
     }
-    return b;
+    return p;
 }
 
 /* The buffer as one whole chunk, the rows past n at the fill value,
@@ -351,23 +374,13 @@ int ar_col_flush(struct ar_col *c, struct err *e)
 {
     if (c->n == 0 && c->dset >= 0)
         return 0;
-    size_t w = 0;
-    if (c->type == AR_STR) {
-        w = c->width ? c->width : pow2_at_least(c->maxlen + 1, 8);
-        if (c->maxlen + 1 > w)
-            w = pow2_at_least(c->maxlen + 1, w);
-    }
     if (c->dset < 0) {
-        hid_t ft = file_type(c, w);
-        c->dset = ft < 0 ? -1 : dset_create(c, c->link, ft, w, c->n);
+        hid_t ft = file_type(c);
+        c->dset = ft < 0 ? -1 : dset_create(c, ft, c->n);
         if (ft >= 0)
             H5Tclose(ft);
         if (c->dset < 0)
             return io_fail(c, e);
-        c->width = w;
-    } else if (c->type == AR_STR && w > c->width &&
-               widen(c, w, e) != 0) {
-        return e ? e->code : ERR_IO;
     }
     if (c->zip != NULL && c->type != AR_STR && c->chunk > 0 &&
         c->n > 0 && c->n_file % c->chunk == 0 && c->n <= c->chunk)
@@ -375,14 +388,18 @@ int ar_col_flush(struct ar_col *c, struct err *e)
     if (c->zip != NULL && ar_zip_drain(c->zip) != 0)
         return io_fail(c, e);
     const void *buf = c->v.d;
-    char *sb = NULL;
-    if (c->type == AR_STR && (buf = sb = str_block(c, w)) == NULL)
+    const char **sp = NULL;
+    if (c->type == AR_STR && (buf = sp = str_ptrs(c)) == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
-    hid_t mt = mem_type(c, w);
+    hid_t mt = mem_type(c);
     int rc = mt < 0 ? -1 : dset_append(c->dset, c->n_file, c->n, mt, buf);
     if (mt >= 0)
         H5Tclose(mt);
-    free(sb);
+    free(sp);
+    if (rc == 0 && c->type == AR_STR && c->n > 0 &&
+        (ar_attr_u32v(c->dset, "text_crc32", c->n_crc, c->crc) ||
+         ar_attr_long(c->dset, "text_crc32_rows", AR_CRC_ROWS)))
+        rc = -1;
     if (rc != 0)
         return io_fail(c, e);
     c->n_file += c->n;
@@ -418,38 +435,36 @@ void ar_col_fini(struct ar_col *c)
     free(c->v.d);
     free(c->arena);
     free(c->link);
+    free(c->long_name);
+    free(c->crc);
     memset(c, 0, sizeof *c);
     c->dset = -1;
 }
 
 /* --- attributes ------------------------------------------------------- */
 
-static int attr_write(hid_t loc, const char *name, hid_t type, hid_t space,
-                      const void *buf)
+static int attr_write2(hid_t loc, const char *name, hid_t ftype,
+                       hid_t mtype, hid_t space, const void *buf)
 {
     if (H5Aexists(loc, name) > 0)
         H5Adelete(loc, name);
-    hid_t a = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t a = H5Acreate2(loc, name, ftype, space, H5P_DEFAULT, H5P_DEFAULT);
     if (a < 0)
         return -1;
-    herr_t r = H5Awrite(a, type, buf);
+    herr_t r = H5Awrite(a, mtype, buf);
     H5Aclose(a);
     return r < 0 ? -1 : 0;
 }
 
-static hid_t vlen_str_type(void)
+static int attr_write(hid_t loc, const char *name, hid_t type, hid_t space,
+                      const void *buf)
 {
-    hid_t t = H5Tcopy(H5T_C_S1);
-    if (t >= 0) {
-        H5Tset_size(t, H5T_VARIABLE);
-        H5Tset_cset(t, H5T_CSET_UTF8);
-    }
-    return t;
+    return attr_write2(loc, name, type, type, space, buf);
 }
 
 int ar_attr_str(hid_t loc, const char *name, const char *value)
 {
-    hid_t t = vlen_str_type();
+    hid_t t = ar_vlen_str_type();
     hid_t s = H5Screate(H5S_SCALAR);
     int rc = -1;
     if (t >= 0 && s >= 0)
@@ -465,13 +480,25 @@ int ar_attr_strv(hid_t loc, const char *name, size_t n,
                  const char *const *values)
 {
     hsize_t dims = n;
-    hid_t t = vlen_str_type();
+    hid_t t = ar_vlen_str_type();
     hid_t s = H5Screate_simple(1, &dims, NULL);
     int rc = -1;
     if (t >= 0 && s >= 0)
         rc = attr_write(loc, name, t, s, values);
     if (t >= 0)
         H5Tclose(t);
+    if (s >= 0)
+        H5Sclose(s);
+    return rc;
+}
+
+int ar_attr_u32v(hid_t loc, const char *name, size_t n,
+                 const uint32_t *values)
+{
+    hsize_t dims = n;
+    hid_t s = H5Screate_simple(1, &dims, NULL);
+    int rc = s < 0 ? -1 : attr_write2(loc, name, H5T_STD_U32LE,
+                                      H5T_NATIVE_UINT32, s, values);
     if (s >= 0)
         H5Sclose(s);
     return rc;
@@ -495,6 +522,24 @@ int ar_attr_long(hid_t loc, const char *name, long value)
     return rc;
 }
 
+int ar_attr_fill(hid_t loc, hid_t ftype, hid_t mtype, const void *value)
+{
+    hid_t s = H5Screate(H5S_SCALAR);
+    int rc = -1;
+    if (s >= 0) {
+        if (H5Aexists(loc, "_FillValue") > 0)
+            H5Adelete(loc, "_FillValue");
+        hid_t a = H5Acreate2(loc, "_FillValue", ftype, s, H5P_DEFAULT,
+                             H5P_DEFAULT);
+        if (a >= 0) {
+            rc = H5Awrite(a, mtype, value) < 0 ? -1 : 0;
+            H5Aclose(a);
+        }
+        H5Sclose(s);
+    }
+    return rc;
+}
+
 int ar_attr_get_str(hid_t loc, const char *name, char *buf, size_t n)
 {
     if (n == 0 || H5Aexists(loc, name) <= 0)
@@ -505,7 +550,7 @@ int ar_attr_get_str(hid_t loc, const char *name, char *buf, size_t n)
     if (ft >= 0 && H5Tget_class(ft) == H5T_STRING) {
         if (H5Tis_variable_str(ft) > 0) {
             char *s = NULL;
-            hid_t mt = vlen_str_type();
+            hid_t mt = ar_vlen_str_type();
             if (H5Aread(a, mt, &s) >= 0 && s != NULL) {
                 snprintf(buf, n, "%s", s);
                 H5free_memory(s);

@@ -2,7 +2,8 @@
  * records, archive_col.c buffers and appends columns, archive_maps.c writes
  * maps and sensor frames, archive_read.c reads).  Not a public header.
  *
- * A column is a 1-D extendible, chunked, shuffle+deflate dataset.  Writers
+ * A column is a 1-D extendible, chunked, shuffle+deflate+Fletcher32
+ * dataset.  Writers
  * append into an in-memory buffer of at most AR_ROWS rows (strings also at
  * most AR_STR_BYTES bytes) and the buffer goes to the file in one H5Dwrite,
  * so the cost of HDF5 is per chunk, not per row, and memory stays flat. */
@@ -16,13 +17,17 @@
 #include "err.h"
 
 #define AR_FORMAT "seatsim-archive"
-#define AR_FORMAT_VERSION 1
+#define AR_FORMAT_VERSION 2  /* 2: vlen strings, dims, checksums */
 #define AR_ROWS 16384             /* rows per flush and per numeric chunk */
 #define AR_STR_BYTES (8u << 20)   /* string bytes buffered per column */
 #define AR_CHUNK_BYTES (1u << 20) /* target size of a string chunk */
 #define AR_STR_ROOM 256           /* rows between looks at string buffers */
 #define AR_DEFLATE 1              /* zlib level: 1 is fast; shuffle helps */
 #define AR_INT_MISSING INT64_MIN  /* fill value of integer columns */
+/* Text lives outside the checksummed chunks (HDF5's global heap), so each
+ * text column carries text_crc32: the zlib CRC-32 of the bytes of every
+ * AR_CRC_ROWS rows (each string with its NUL), and text_crc32_rows. */
+#define AR_CRC_ROWS 16384
 
 enum ar_type { AR_DBL, AR_INT, AR_STR, AR_U16 };
 
@@ -33,7 +38,7 @@ struct ar_col {
     hid_t loc;          /* parent group (not owned) */
     hid_t dset;         /* -1 until the first flush */
     hsize_t n_file;     /* rows in the file */
-    size_t width;       /* AR_STR: the dataset's fixed string size */
+    char *long_name;    /* the long_name attribute, or NULL */
     size_t n;           /* rows buffered */
     union {
         double *d;
@@ -41,9 +46,12 @@ struct ar_col {
         uint16_t *u;
         uint32_t *len;  /* AR_STR: length of each buffered string */
     } v;
-    char *arena;        /* AR_STR: the buffered strings, back to back */
-    size_t arena_len, arena_cap, maxlen;
+    char *arena;        /* AR_STR: the buffered strings, each with its NUL */
+    size_t arena_len, arena_cap;
     hsize_t chunk;      /* rows per chunk, once the dataset exists */
+    uint32_t *crc;      /* AR_STR: CRC-32 of each AR_CRC_ROWS rows' text */
+    size_t n_crc, cap_crc;
+    uint32_t crc_before; /* crc[n_crc - 1] before the last string */
     struct ar_zip *zip; /* numeric columns: compress in threads, or NULL */
 };
 
@@ -64,6 +72,8 @@ void ar_zip_free(struct ar_zip *z);
 /* Initialise c (no allocation beyond link; buffers on first append). */
 int ar_col_init(struct ar_col *c, hid_t loc, const char *link,
                 enum ar_type type, const char *units, struct err *e);
+/* Its long_name attribute (copied); call before the first flush. */
+int ar_col_describe(struct ar_col *c, const char *long_name, struct err *e);
 /* Append missing values until the column holds rows rows in all. */
 int ar_col_pad(struct ar_col *c, hsize_t rows, struct err *e);
 /* Append one value.  The callers check c->n < AR_ROWS first (ar_col_full). */
@@ -111,6 +121,11 @@ int ar_parse_int(const char *s, int64_t *out, const char *kind,
 int ar_attr_str(hid_t loc, const char *name, const char *value);
 int ar_attr_dbl(hid_t loc, const char *name, double value);
 int ar_attr_long(hid_t loc, const char *name, long value);
+/* A 1-D attribute of n uint32 (little-endian in the file). */
+int ar_attr_u32v(hid_t loc, const char *name, size_t n,
+                 const uint32_t *values);
+/* _FillValue of file type ftype, from *value of memory type mtype. */
+int ar_attr_fill(hid_t loc, hid_t ftype, hid_t mtype, const void *value);
 /* A 1-D attribute of n variable-length strings. */
 int ar_attr_strv(hid_t loc, const char *name, size_t n,
                  const char *const *values);
@@ -118,10 +133,31 @@ int ar_attr_strv(hid_t loc, const char *name, size_t n,
 int ar_attr_get_str(hid_t loc, const char *name, char *buf, size_t n);
 int ar_attr_get_dbl(hid_t loc, const char *name, double *out);
 
-/* A group with link creation order tracked (h5py lists it in that order). */
+/* A group with link and attribute creation order tracked (h5py lists it in
+ * that order; netCDF-4 needs it). */
 hid_t ar_group_create(hid_t loc, const char *name);
 
-/* A fixed-length string type of size w (NUL-terminated, UTF-8). */
+/* A dataset creation list: attribute creation order tracked and, when
+ * chunked, chunks of chunk[rank] with shuffle, deflate and Fletcher32. */
+hid_t ar_dcpl(int chunked, int rank, const hsize_t *chunk);
+
+/* A fixed-length string type of size w (NUL-terminated, UTF-8): the text
+ * of archives written before format_version 2. */
 hid_t ar_str_type(size_t w);
+/* The variable-length UTF-8 string type (netCDF-4's NC_STRING). */
+hid_t ar_vlen_str_type(void);
+
+/* Dimension scales, as netCDF-4 reads them (archive_dims.c).
+ * ar_dim_create: a dimension of len without values ("a netCDF dimension
+ * but not a netCDF variable"), named name under loc.  ar_dim_coord: a
+ * float64 coordinate variable name[n] of cell centres x0 + (i + 1/2) dx,
+ * with long_name and units, made the scale of dimension name.  ar_dim_self
+ * makes dataset d the scale of its own dimension name.  ar_dim_attach
+ * attaches scale as dimension idx of d.  Each returns -1 on failure. */
+hid_t ar_dim_create(hid_t loc, const char *name, hsize_t len);
+hid_t ar_dim_coord(hid_t loc, const char *name, size_t n, double x0,
+                   double dx, const char *long_name, const char *units);
+int ar_dim_self(hid_t d, const char *name);
+int ar_dim_attach(hid_t d, hid_t scale, unsigned idx);
 
 #endif

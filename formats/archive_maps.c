@@ -1,11 +1,16 @@
 /* archive_maps.c - pressure maps and sensor frames in the archive:
  *
- *   /maps/pressure   float32 [case, v, u], chunk = one map, shuffle+deflate,
- *                    attributes u0_m du_m v0_m dv_m (m) and units ("Pa")
- *   /maps/case       the case id of each map (fixed-length strings)
- *   /sensor/NAME/frames  float32 [frame, row, col] of one source and pad,
- *                    attributes source, pad, units, u0_m v0_m du_m dv_m;
+ *   /maps/pressure   float32 [case, v, u], chunk = one map, shuffle+deflate
+ *                    +Fletcher32, attributes u0_m du_m v0_m dv_m (m), units
+ *                    ("Pa"), long_name, _FillValue (NaN)
+ *   /maps/case       the case id of each map: coordinate variable `case`
+ *   /maps/v, /maps/u the cell centres, m: coordinate variables `v`, `u`
+ *   /sensor/NAME/frames  float32 [frame, v, u] of one source and pad,
+ *                    attributes source, pad, units (UDUNITS: "counts" for
+ *                    raw readings), sensor_units (as the file names them),
+ *                    u0_m v0_m du_m dv_m;
  *   /sensor/NAME/frame   the frame number of each, as the file numbers it
+ *                    (coordinate variable `frame`); v, u the cell centres
  * NAME is the source's file name (escaped) and the pad, "-2", "-3" ... when
  * the same name comes with another grid. */
 #include "archive_maps.h"
@@ -18,24 +23,34 @@
 void ar_maps_init(struct ar_maps *m)
 {
     memset(m, 0, sizeof *m);
-    m->group = m->pressure = m->sensor = -1;
+    m->group = m->pressure = m->sensor = m->v = m->u = -1;
     m->cases.dset = -1;
 }
 
-hid_t ar_slab_create(hid_t loc, const char *name, size_t rows, size_t cols)
+const char *ar_udunits(const char *sensor_units)
+{
+    return strcmp(sensor_units, "raw") == 0 ? "counts" : sensor_units;
+}
+
+hid_t ar_slab_create(hid_t loc, const char *name, size_t rows, size_t cols,
+                     const char *long_name)
 {
     hsize_t dims[3] = {0, rows, cols};
     hsize_t maxd[3] = {H5S_UNLIMITED, rows, cols};
     hsize_t chunk[3] = {1, rows ? rows : 1, cols ? cols : 1};
     hid_t s = H5Screate_simple(3, dims, maxd);
-    hid_t p = H5Pcreate(H5P_DATASET_CREATE);
+    hid_t p = ar_dcpl(1, 3, chunk);
     hid_t d = -1;
     float nan = (float)NAN;
-    if (s >= 0 && p >= 0 && H5Pset_chunk(p, 3, chunk) >= 0 &&
-        H5Pset_shuffle(p) >= 0 && H5Pset_deflate(p, AR_DEFLATE) >= 0 &&
+    if (s >= 0 && p >= 0 &&
         H5Pset_fill_value(p, H5T_NATIVE_FLOAT, &nan) >= 0)
         d = H5Dcreate2(loc, name, H5T_IEEE_F32LE, s, H5P_DEFAULT, p,
                        H5P_DEFAULT);
+    if (d >= 0 && (ar_attr_str(d, "long_name", long_name) ||
+                   ar_attr_fill(d, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, &nan))) {
+        H5Dclose(d);
+        d = -1;
+    }
     if (s >= 0)
         H5Sclose(s);
     if (p >= 0)
@@ -82,9 +97,17 @@ static int maps_start(struct ar_maps *m, hid_t file, const struct map_grid *g,
                       struct err *e)
 {
     if ((m->group = ar_group_create(file, "maps")) < 0 ||
-        (m->pressure = ar_slab_create(m->group, "pressure", g->nv, g->nu)) < 0 ||
+        (m->pressure = ar_slab_create(m->group, "pressure", g->nv, g->nu,
+                                      "contact pressure on the backrest, "
+                                      "mean over the cell")) < 0 ||
         grid_attrs(m->pressure, g->u0_m, g->du_m, g->v0_m, g->dv_m, "Pa") ||
+        (m->v = ar_dim_coord(m->group, "v", g->nv, g->v0_m, g->dv_m,
+                             "height along the backrest of the cell centre",
+                             "m")) < 0 ||
+        (m->u = ar_dim_coord(m->group, "u", g->nu, g->u0_m, g->du_m,
+                             "lateral position of the cell centre", "m")) < 0 ||
         ar_col_init(&m->cases, m->group, "case", AR_STR, NULL, e) ||
+        ar_col_describe(&m->cases, "case id of each map", e) ||
         ar_col_reserve(&m->cases, e))
         return err_set(e, ERR_IO, "cannot create /maps in the archive");
     m->grid = *g;
@@ -163,7 +186,7 @@ static long set_add(struct ar_maps *m, hid_t file,
     }
     struct ar_frameset *s = &m->sets[m->n_sets];
     memset(s, 0, sizeof *s);
-    s->group = s->frames = -1;
+    s->group = s->frames = s->v = s->u = -1;
     s->number.dset = -1;
     char *name = set_name(m, f->source, f->pad);
     s->source = strdup(f->source);
@@ -186,11 +209,21 @@ static long set_add(struct ar_maps *m, hid_t file,
     s->group = ar_group_create(m->sensor, name);
     free(name);
     if (s->group < 0 ||
-        (s->frames = ar_slab_create(s->group, "frames", f->rows, f->cols)) < 0 ||
-        grid_attrs(s->frames, f->u0_m, f->du_m, f->v0_m, f->dv_m, f->units) ||
+        (s->frames = ar_slab_create(s->group, "frames", f->rows, f->cols,
+                                    "recorded sensor reading of the cell")) < 0 ||
+        grid_attrs(s->frames, f->u0_m, f->du_m, f->v0_m, f->dv_m,
+                   ar_udunits(f->units)) ||
+        ar_attr_str(s->frames, "sensor_units", f->units) ||
+        (s->v = ar_dim_coord(s->group, "v", f->rows, f->v0_m, f->dv_m,
+                             "height along the backrest of the cell centre",
+                             "m")) < 0 ||
+        (s->u = ar_dim_coord(s->group, "u", f->cols, f->u0_m, f->du_m,
+                             "lateral position of the cell centre", "m")) < 0 ||
         ar_attr_str(s->group, "source", f->source) ||
         ar_attr_str(s->group, "pad", f->pad) ||
-        ar_col_init(&s->number, s->group, "frame", AR_INT, NULL, e) ||
+        ar_col_init(&s->number, s->group, "frame", AR_INT, "1", e) ||
+        ar_col_describe(&s->number, "frame number, as the file numbers it",
+                        e) ||
         ar_col_reserve(&s->number, e))
         return -err_set(e, ERR_IO, "cannot create the sensor frames of %s",
                         f->source);
@@ -217,13 +250,30 @@ int ar_frames_put(struct ar_maps *m, hid_t file,
     return 0;
 }
 
+/* d [index, v, u] gets its three dimensions; index is its own scale. */
+static int attach3(hid_t d, hid_t index, const char *name, hid_t v, hid_t u)
+{
+    return ar_dim_self(index, name) || ar_dim_attach(d, index, 0) ||
+           ar_dim_attach(d, v, 1) || ar_dim_attach(d, u, 2) ? -1 : 0;
+}
+
 int ar_maps_finish(struct ar_maps *m, struct err *e)
 {
-    if (m->pressure >= 0 && ar_col_flush(&m->cases, e) != 0)
-        return e ? e->code : ERR_IO;
-    for (size_t i = 0; i < m->n_sets; i++)
-        if (ar_col_flush(&m->sets[i].number, e) != 0)
+    if (m->pressure >= 0) {
+        if (ar_col_flush(&m->cases, e) != 0)
             return e ? e->code : ERR_IO;
+        if (attach3(m->pressure, m->cases.dset, "case", m->v, m->u) != 0)
+            return err_set(e, ERR_IO, "cannot attach the dimensions of "
+                           "/maps/pressure");
+    }
+    for (size_t i = 0; i < m->n_sets; i++) {
+        struct ar_frameset *s = &m->sets[i];
+        if (ar_col_flush(&s->number, e) != 0)
+            return e ? e->code : ERR_IO;
+        if (attach3(s->frames, s->number.dset, "frame", s->v, s->u) != 0)
+            return err_set(e, ERR_IO, "cannot attach the dimensions of the "
+                           "sensor frames of %s", s->source);
+    }
     return 0;
 }
 
@@ -235,6 +285,10 @@ void ar_maps_fini(struct ar_maps *m)
         ar_col_fini(&s->number);
         if (s->frames >= 0)
             H5Dclose(s->frames);
+        if (s->v >= 0)
+            H5Dclose(s->v);
+        if (s->u >= 0)
+            H5Dclose(s->u);
         if (s->group >= 0)
             H5Gclose(s->group);
         free(s->source);
@@ -244,6 +298,10 @@ void ar_maps_fini(struct ar_maps *m)
     free(m->sets);
     if (m->pressure >= 0)
         H5Dclose(m->pressure);
+    if (m->v >= 0)
+        H5Dclose(m->v);
+    if (m->u >= 0)
+        H5Dclose(m->u);
     if (m->group >= 0)
         H5Gclose(m->group);
     if (m->sensor >= 0)

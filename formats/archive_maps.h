@@ -11,12 +11,14 @@ struct ar_frameset {
     size_t rows, cols;
     double u0_m, v0_m, du_m, dv_m;
     hid_t group, frames;
+    hid_t v, u;           /* coordinate variables of rows and cols */
     hsize_t n;
     struct ar_col number; /* the frame number of each frame */
 };
 
 struct ar_maps {
     hid_t group, pressure;     /* /maps, /maps/pressure; -1 until used */
+    hid_t v, u;                /* /maps/v, /maps/u: cell centres, m */
     struct map_grid grid;
     hsize_t n;
     struct ar_col cases;       /* /maps/case */
@@ -31,7 +33,7 @@ int ar_maps_put(struct ar_maps *m, hid_t file, const char *case_id,
                 struct err *e);
 int ar_frames_put(struct ar_maps *m, hid_t file,
                   const struct fmt_archive_frame *f, struct err *e);
-/* Flush what is buffered (before commit). */
+/* Flush what is buffered and attach the dimension scales (at commit). */
 int ar_maps_finish(struct ar_maps *m, struct err *e);
 /* Close and free (idempotent). */
 void ar_maps_fini(struct ar_maps *m);
@@ -39,7 +41,12 @@ void ar_maps_fini(struct ar_maps *m);
 /* Append one [rows, cols] float32 slab as index `at` of a 3-D dataset. */
 int ar_slab_append(hid_t d, hsize_t at, size_t rows, size_t cols,
                    const float *cells);
-/* Create an extendible float32 [0, rows, cols] dataset, one slab a chunk. */
-hid_t ar_slab_create(hid_t loc, const char *name, size_t rows, size_t cols);
+/* Create an extendible float32 [0, rows, cols] dataset, one slab a chunk,
+ * NaN its fill value, with long_name. */
+hid_t ar_slab_create(hid_t loc, const char *name, size_t rows, size_t cols,
+                     const char *long_name);
+
+/* The UDUNITS spelling of a sensor unit name: "raw" readings are counts. */
+const char *ar_udunits(const char *sensor_units);
 
 #endif

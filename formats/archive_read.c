@@ -3,10 +3,15 @@
  * is a comment (0) or a record of header k-1 (/records/_headers); each kind
  * keeps a cursor into its columns.  Columns are read a chunk at a time into
  * per-column blocks, so memory stays flat whatever the archive's size.
- * A record's `line` is its number in the archive (1 = first item). */
+ * A record's `line` is its number in the archive (1 = first item).
+ * Text is variable-length strings (format_version 2), checked block by
+ * block against the column's text_crc32, or fixed-length strings (version
+ * 1).  A chunk whose Fletcher32 checksum fails, or text whose CRC-32 does,
+ * is ERR_DATA naming the file and the dataset. */
 #include "archive.h"
 
 #include <inttypes.h>
+#include <zlib.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +22,10 @@
 struct rd_col {
     hid_t dset;
     enum ar_type type;
+    int vlen;           /* AR_STR: variable-length (buf holds char *) */
+    int bad_sum;        /* the last read failed a checksum */
+    uint32_t *crc;      /* vlen: text_crc32, one per block, or NULL */
+    size_t n_crc;
     size_t width;       /* AR_STR: the string size; else the element size */
     hsize_t n_file;
     hsize_t block;      /* rows per read (the chunk) */
@@ -53,7 +62,8 @@ struct fmt_archive_reader {
     size_t cap_fields;
     char *text;
     size_t text_cap;
-    hid_t pressure, map_case;
+    hid_t pressure;
+    struct rd_col map_case; /* /maps/case */
     hsize_t n_maps;
 };
 
@@ -65,14 +75,91 @@ static int damaged(struct fmt_archive_reader *rd, struct err *e,
     return ERR_DATA;
 }
 
+static int bad_checksum(struct fmt_archive_reader *rd, struct err *e,
+                        const char *what)
+{
+    err_set(e, ERR_DATA, "%s: checksum mismatch: the archive is damaged",
+            what);
+    err_at(e, rd->path, 0);
+    return ERR_DATA;
+}
+
+/* A failed read of column c: a checksum, or some other damage. */
+static int col_failed(struct fmt_archive_reader *rd, const struct rd_col *c,
+                      struct err *e)
+{
+    return c->bad_sum ? bad_checksum(rd, e, c->name)
+                      : damaged(rd, e, c->name);
+}
+
+static herr_t find_checksum(unsigned n, const H5E_error2_t *err, void *data)
+{
+    (void)n;
+    if (err->desc != NULL && (strstr(err->desc, "Fletcher32") ||
+                              strstr(err->desc, "checksum")))
+        *(int *)data = 1;
+    return 0;
+}
+
+/* After a failed HDF5 call: was it a checksum (Fletcher32 or metadata)? */
+static int failed_checksum(void)
+{
+    int found = 0;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_checksum, &found);
+    return found;
+}
+
+/* Free the strings of the block held (vlen). */
+static void col_reclaim(struct rd_col *c)
+{
+    if (!c->vlen || c->buf == NULL)
+        return;
+    char **p = (char **)(void *)c->buf;
+    for (size_t i = 0; i < c->n; i++)
+        H5free_memory(p[i]);
+    c->n = 0;
+}
+
 static void col_close(struct rd_col *c)
 {
+    col_reclaim(c);
     if (c->dset >= 0)
         H5Dclose(c->dset);
     c->dset = -1;
     free(c->buf);
     free(c->name);
+    free(c->crc);
     c->buf = c->name = NULL;
+    c->crc = NULL;
+}
+
+/* text_crc32 of a vlen column, and its block rows: 0, or -1 if damaged. */
+static int col_load_crc(struct rd_col *c)
+{
+    if (H5Aexists(c->dset, "text_crc32") <= 0)
+        return 0;
+    long rows = 0;
+    hid_t a = H5Aopen(c->dset, "text_crc32", H5P_DEFAULT);
+    hid_t s = a < 0 ? -1 : H5Aget_space(a);
+    hssize_t n = s < 0 ? -1 : H5Sget_simple_extent_npoints(s);
+    int rc = -1;
+    if (n >= 0 && (c->crc = malloc(((size_t)n + 1) * sizeof *c->crc)) &&
+        H5Aread(a, H5T_NATIVE_UINT32, c->crc) >= 0) {
+        hid_t r = H5Aopen(c->dset, "text_crc32_rows", H5P_DEFAULT);
+        if (r >= 0 && H5Aread(r, H5T_NATIVE_LONG, &rows) >= 0 && rows > 0 &&
+            (hsize_t)n == (c->n_file + (hsize_t)rows - 1) / (hsize_t)rows) {
+            c->n_crc = (size_t)n;
+            c->block = (hsize_t)rows;
+            rc = 0;
+        }
+        if (r >= 0)
+            H5Aclose(r);
+    }
+    if (s >= 0)
+        H5Sclose(s);
+    if (a >= 0)
+        H5Aclose(a);
+    return rc;
 }
 
 /* Open dataset link under loc as a column; -1 if absent or unusable. */
@@ -109,8 +196,9 @@ static int col_open(struct rd_col *c, hid_t loc, const char *link,
             break;
         case H5T_STRING:
             c->type = AR_STR;
-            c->width = H5Tget_size(t);
-            ok = H5Tis_variable_str(t) == 0 && c->width > 0;
+            c->vlen = H5Tis_variable_str(t) > 0;
+            c->width = c->vlen ? sizeof(char *) : H5Tget_size(t);
+            ok = H5Tis_variable_str(t) >= 0 && c->width > 0;
             break;
         default:
             ok = 0;
@@ -121,6 +209,8 @@ static int col_open(struct rd_col *c, hid_t loc, const char *link,
             if (H5Pget_chunk(p, 1, &ch) == 1 && ch > 0)
                 c->block = ch;
         }
+        if (ok && c->vlen && col_load_crc(c) != 0)
+            ok = 0;
     }
     if (t >= 0)
         H5Tclose(t);
@@ -137,9 +227,26 @@ static hid_t col_mem_type(const struct rd_col *c)
     case AR_DBL: return H5Tcopy(H5T_NATIVE_DOUBLE);
     case AR_INT: return H5Tcopy(H5T_NATIVE_INT64);
     case AR_U16: return H5Tcopy(H5T_NATIVE_UINT16);
-    case AR_STR: return ar_str_type(c->width);
+    case AR_STR: return c->vlen ? ar_vlen_str_type() : ar_str_type(c->width);
     }
     return -1;
+}
+
+/* The text of block b's rows (vlen) against its CRC-32. */
+static int col_check_crc(const struct rd_col *c, hsize_t start)
+{
+    if (c->crc == NULL)
+        return 0;
+    size_t b = (size_t)(start / c->block);
+    if (start % c->block != 0 || b >= c->n_crc)
+        return -1;
+    char **p = (char **)(void *)c->buf;
+    uLong crc = crc32(0L, Z_NULL, 0);
+    for (size_t i = 0; i < c->n; i++) {
+        const char *t = p[i] ? p[i] : "";
+        crc = crc32(crc, (const Bytef *)t, (uInt)strlen(t) + 1);
+    }
+    return (uint32_t)crc == c->crc[b] ? 0 : -1;
 }
 
 /* Pointer to row `row` of c, loading its block; NULL past the end or on a
@@ -152,6 +259,7 @@ static const char *col_at(struct rd_col *c, hsize_t row)
         return NULL;
     if (c->buf == NULL && (c->buf = malloc((size_t)c->block * c->width)) == NULL)
         return NULL;
+    col_reclaim(c);
     hsize_t start = row - row % c->block;
     hsize_t n = c->n_file - start < c->block ? c->n_file - start : c->block;
     hid_t fs = H5Dget_space(c->dset);
@@ -168,11 +276,36 @@ static const char *col_at(struct rd_col *c, hsize_t row)
     if (mt >= 0)
         H5Tclose(mt);
     c->n = 0;
-    if (r < 0)
+    c->bad_sum = 0;
+    if (r < 0) {
+        c->bad_sum = failed_checksum();
         return NULL;
+    }
     c->start = start;
     c->n = (size_t)n;
+    if (c->vlen && col_check_crc(c, start) != 0) {
+        col_reclaim(c);
+        c->bad_sum = 1;
+        return NULL;
+    }
     return c->buf + (size_t)(row - start) * c->width;
+}
+
+/* Row `row` of text column c and its length; NULL as col_at. */
+static const char *col_text(struct rd_col *c, hsize_t row, size_t *len)
+{
+    const char *p = col_at(c, row);
+    if (p == NULL)
+        return NULL;
+    if (c->vlen) {
+        memcpy(&p, p, sizeof p);
+        if (p == NULL)
+            p = "";
+        *len = strlen(p);
+    } else {
+        *len = strnlen(p, c->width);
+    }
+    return p;
 }
 
 static void reader_free(struct fmt_archive_reader *rd)
@@ -197,8 +330,7 @@ static void reader_free(struct fmt_archive_reader *rd)
     col_close(&rd->comments);
     if (rd->pressure >= 0)
         H5Dclose(rd->pressure);
-    if (rd->map_case >= 0)
-        H5Dclose(rd->map_case);
+    col_close(&rd->map_case);
     if (rd->file >= 0)
         H5Fclose(rd->file);
     free(rd->fields);
@@ -346,15 +478,18 @@ static int load_headers(struct fmt_archive_reader *rd, hid_t records,
         return damaged(rd, e, "/records/_headers");
     }
     for (hsize_t i = 0; i < hc.n_file; i++) {
-        const char *p = col_at(&hc, i);
-        char *line = p ? str_copy(p, hc.width) : NULL;
+        size_t len = 0;
+        const char *p = col_text(&hc, i, &len);
+        char *line = p ? str_copy(p, len) : NULL;
         rd->n_variants = (size_t)i + 1;
         int bad = line == NULL ||
                   variant_parse(rd, records, &rd->variants[i], line) != 0;
         free(line);
         if (bad) {
+            int rc = hc.bad_sum ? bad_checksum(rd, e, "/records/_headers")
+                                : damaged(rd, e, "/records/_headers");
             col_close(&hc);
-            return damaged(rd, e, "/records/_headers");
+            return rc;
         }
     }
     col_close(&hc);
@@ -367,8 +502,10 @@ static void open_maps(struct fmt_archive_reader *rd)
         H5Lexists(rd->file, "maps/pressure", H5P_DEFAULT) <= 0)
         return;
     rd->pressure = H5Dopen2(rd->file, "maps/pressure", H5P_DEFAULT);
-    if (H5Lexists(rd->file, "maps/case", H5P_DEFAULT) > 0)
-        rd->map_case = H5Dopen2(rd->file, "maps/case", H5P_DEFAULT);
+    if (H5Lexists(rd->file, "maps/case", H5P_DEFAULT) > 0 &&
+        (col_open(&rd->map_case, rd->file, "maps/case", "/maps/case") != 0 ||
+         rd->map_case.type != AR_STR))
+        col_close(&rd->map_case);
     hid_t s = rd->pressure >= 0 ? H5Dget_space(rd->pressure) : -1;
     hsize_t dims[3] = {0, 0, 0};
     if (s >= 0 && H5Sget_simple_extent_ndims(s) == 3) {
@@ -387,7 +524,7 @@ int fmt_archive_open(struct fmt_archive_reader **out, const char *path,
     if (rd == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
     rd->path = path;
-    rd->pressure = rd->map_case = -1;
+    rd->pressure = rd->map_case.dset = -1;
     rd->order.dset = rd->comments.dset = -1;
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
@@ -458,10 +595,10 @@ static int room(struct fmt_archive_reader *rd, size_t n, size_t need)
 static int next_comment(struct fmt_archive_reader *rd,
                         const struct fmt_record **out, struct err *e)
 {
-    const char *p = col_at(&rd->comments, rd->comment_pos);
+    size_t n = 0;
+    const char *p = col_text(&rd->comments, rd->comment_pos, &n);
     if (p == NULL)
-        return damaged(rd, e, "/records/_comments");
-    size_t n = strnlen(p, rd->comments.width);
+        return col_failed(rd, &rd->comments, e);
     if (room(rd, 0, n + 1) != 0)
         return err_set(e, ERR_NOMEM, "out of memory");
     memcpy(rd->text, p, n);
@@ -480,18 +617,36 @@ static int next_record(struct fmt_archive_reader *rd, struct rd_variant *v,
 {
     struct rd_kind *k = &rd->kinds[v->kind];
     size_t n = v->h.n_cols, need = 0;
-    for (size_t i = 0; i < n; i++) {
-        const struct rd_col *c = &k->cols[v->col[i]];
-        need += c->type == AR_STR ? c->width + 1 : 32;
-    }
-    if (room(rd, n, need) != 0)
+    if (room(rd, n, 0) != 0)
         return err_set(e, ERR_NOMEM, "out of memory");
+    /* first each field's place in its column's block (fields[] holds the
+     * pointers for now), then the text */
+    for (size_t i = 0; i < n; i++) {
+        struct rd_col *c = &k->cols[v->col[i]];
+        size_t len = 0;
+        const char *p = c->type == AR_STR ? col_text(c, k->cursor, &len)
+                                          : col_at(c, k->cursor);
+        if (p == NULL)
+            return col_failed(rd, c, e);
+        rd->fields[i] = (char *)p;
+        need += c->type == AR_STR ? len + 1 : 32;
+    }
+    if (need > rd->text_cap) {
+        /* room() may move the text buffer, never the columns' blocks */
+        char **keep = malloc((n + 1) * sizeof *keep);
+        if (keep == NULL)
+            return err_set(e, ERR_NOMEM, "out of memory");
+        memcpy(keep, rd->fields, n * sizeof *keep);
+        int bad = room(rd, n, need);
+        memcpy(rd->fields, keep, n * sizeof *keep);
+        free(keep);
+        if (bad)
+            return err_set(e, ERR_NOMEM, "out of memory");
+    }
     size_t at = 0;
     for (size_t i = 0; i < n; i++) {
         struct rd_col *c = &k->cols[v->col[i]];
-        const char *p = col_at(c, k->cursor);
-        if (p == NULL)
-            return damaged(rd, e, c->name);
+        const char *p = rd->fields[i];
         char *t = rd->text + at;
         rd->fields[i] = t;
         if (c->type == AR_DBL) {
@@ -506,7 +661,7 @@ static int next_record(struct fmt_archive_reader *rd, struct rd_variant *v,
             else
                 snprintf(t, 32, "%" PRId64, x);
         } else {
-            size_t len = strnlen(p, c->width);
+            size_t len = c->vlen ? strlen(p) : strnlen(p, c->width);
             memcpy(t, p, len);
             t[len] = '\0';
         }
@@ -532,7 +687,7 @@ int fmt_archive_next(struct fmt_archive_reader *rd,
         return 0;
     const char *p = col_at(&rd->order, rd->order_pos);
     if (p == NULL) {
-        damaged(rd, e, "/records/_order");
+        col_failed(rd, &rd->order, e);
         return -1;
     }
     uint16_t k;
@@ -573,16 +728,16 @@ int fmt_archive_map_read(struct fmt_archive_reader *rd, size_t i,
     }
     *g = gr;
     if (case_id != NULL && n_id > 0) {
-        struct rd_col c;
         case_id[0] = '\0';
-        if (col_open(&c, rd->file, "maps/case", "/maps/case") == 0 &&
-            c.type == AR_STR) {
-            c.block = 1;
-            const char *p = col_at(&c, i);
-            if (p != NULL)
-                snprintf(case_id, n_id, "%.*s", (int)strnlen(p, c.width), p);
+        if (rd->map_case.dset >= 0) {
+            size_t len = 0;
+            const char *p = col_text(&rd->map_case, i, &len);
+            if (p == NULL) {
+                H5Sclose(s);
+                return col_failed(rd, &rd->map_case, e);
+            }
+            snprintf(case_id, n_id, "%.*s", (int)len, p);
         }
-        col_close(&c);
     }
     int rc = 0;
     if (cells_Pa != NULL) {
@@ -592,7 +747,8 @@ int fmt_archive_map_read(struct fmt_archive_reader *rd, size_t i,
                                 NULL) < 0 ||
             H5Dread(rd->pressure, H5T_NATIVE_FLOAT, ms, s, H5P_DEFAULT,
                     cells_Pa) < 0)
-            rc = damaged(rd, e, "/maps/pressure");
+            rc = failed_checksum() ? bad_checksum(rd, e, "/maps/pressure")
+                                   : damaged(rd, e, "/maps/pressure");
         H5Sclose(ms);
     }
     H5Sclose(s);

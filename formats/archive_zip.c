@@ -3,14 +3,18 @@
  *
  * The filters are HDF5's own, applied here byte for byte as H5Z applies
  * them: shuffle (byte j of every element together, H5Z_FILTER_SHUFFLE),
- * then zlib's compress2 at AR_DEFLATE (H5Z_FILTER_DEFLATE); so any HDF5
- * reader decodes the chunk.  Only the thread that owns the file calls HDF5
+ * then zlib's compress2 at AR_DEFLATE (H5Z_FILTER_DEFLATE), then the
+ * Fletcher32 checksum of the compressed bytes appended little-endian
+ * (H5Z_FILTER_FLETCHER32, HDF5's H5_checksum_fletcher32, which the library
+ * does not export); so any HDF5 reader decodes and checks the chunk, and a
+ * wrong checksum here would fail every read of the test suite.  Only the thread that owns the file calls HDF5
  * (the library is not thread-safe); workers touch nothing but their slot.
  * A slot's buffers are allocated once, so memory is bounded by the number
  * of slots whatever the length of the run. */
 #include "archive_int.h"
 
 #include <pthread.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -56,6 +60,34 @@ static void shuffle(const unsigned char *in, unsigned char *out, size_t nbytes,
     }
 }
 
+/* HDF5's Fletcher32 (H5checksum.c): over big-endian 16-bit words, an odd
+ * last byte as the high byte of a word. */
+static uint32_t fletcher32(const unsigned char *data, size_t nbytes)
+{
+    size_t words = nbytes / 2;
+    uint32_t sum1 = 0, sum2 = 0;
+    while (words > 0) {
+        size_t n = words > 360 ? 360 : words;
+        words -= n;
+        do {
+            sum1 += (uint32_t)((data[0] << 8) | data[1]);
+            data += 2;
+            sum2 += sum1;
+        } while (--n);
+        sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+        sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+    }
+    if (nbytes % 2) {
+        sum1 += (uint32_t)(*data << 8);
+        sum2 += sum1;
+        sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+        sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+    }
+    sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+    sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+    return (sum2 << 16) | sum1;
+}
+
 static void *worker(void *arg)
 {
     struct ar_zip *z = arg;
@@ -76,9 +108,14 @@ static void *worker(void *arg)
         s->state = SLOT_BUSY;
         pthread_mutex_unlock(&z->mu);
         shuffle(s->raw, s->tmp, s->nbytes, s->esize);
-        s->out_len = s->out_cap;
+        s->out_len = s->out_cap - 4;
         s->ok = compress2(s->out, &s->out_len, s->tmp, (uLong)s->nbytes,
                           AR_DEFLATE) == Z_OK;
+        if (s->ok) {
+            uint32_t sum = fletcher32(s->out, (size_t)s->out_len);
+            for (int b = 0; b < 4; b++)
+                s->out[s->out_len++] = (unsigned char)(sum >> (8 * b));
+        }
         pthread_mutex_lock(&z->mu);
         s->state = SLOT_DONE;
         pthread_cond_broadcast(&z->done);
@@ -105,7 +142,7 @@ struct ar_zip *ar_zip_new(void)
     z->n_slots = 2 * (size_t)n + 2;
     z->slots = calloc(z->n_slots, sizeof *z->slots);
     size_t raw = (size_t)AR_ROWS * 8;
-    uLong cap = compressBound((uLong)raw);
+    uLong cap = compressBound((uLong)raw) + 4; /* + the checksum */
     int ok = z->slots != NULL;
     for (size_t i = 0; ok && i < z->n_slots; i++) {
         struct ar_slot *s = &z->slots[i];

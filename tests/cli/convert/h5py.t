@@ -13,7 +13,7 @@ import math, sys
 import h5py
 f = h5py.File("run.h5", "r")
 assert f.attrs["format"] == "seatsim-archive", f.attrs["format"]
-assert int(f.attrs["format_version"]) == 1
+assert int(f.attrs["format_version"]) == 2
 seg = f["records/segment"]
 cols = list(seg.attrs["columns"])
 assert cols[:3] == ["case", "seg", "name"], cols

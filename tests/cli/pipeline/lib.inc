@@ -3,8 +3,10 @@
 # lines (they name the program and its arguments, which differ by design).
 records() { seat-convert -i "$1" | grep -v '^##'; }
 # maps A.h5: the maps and their case ids as h5dump prints them, without the
-# first line (it names the file).
-maps() { h5dump -d /maps/pressure -d /maps/case "$1" | sed 1d; }
+# first line (it names the file) and the file addresses in the dimension
+# scales' references (DIMENSION_LIST, REFERENCE_LIST).
+maps() { h5dump -d /maps/pressure -d /maps/case "$1" | sed 1d |
+         sed -E 's/DATASET [0-9]+ "/DATASET "/g'; }
 fail() { echo "FAIL: $*"; exit 1; }
 need() {
     for p in "$@"; do
