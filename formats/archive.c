@@ -92,15 +92,6 @@ struct fmt_archive {
     unsigned long *input_crc;
 };
 
-static void hdf5_quiet(void)
-{
-    static int done;
-    if (!done && !getenv("AR_DEBUG")) {
-        H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-        done = 1;
-    }
-}
-
 static char *dupstr(const char *s)
 {
     if (s == NULL)
@@ -231,7 +222,7 @@ void fmt_archive_abort(struct fmt_archive *ar)
 int fmt_archive_create(struct fmt_archive **out, const char *path,
                        const struct fmt_archive_info *info, struct err *e)
 {
-    hdf5_quiet();
+    fmt_hdf5_init();
     struct fmt_archive *ar = calloc(1, sizeof *ar);
     if (ar == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
@@ -974,6 +965,7 @@ int fmt_archive_commit(struct fmt_archive *ar, struct err *e)
     hid_t file = ar->file;
     ar->file = -1;
     ar_free_objects(ar);
+    errno = 0;
     herr_t closed = H5Fclose(file);
     const char *path = ar->path;
     ar_free(ar);
@@ -982,7 +974,7 @@ int fmt_archive_commit(struct fmt_archive *ar, struct err *e)
         unlink(tmp);
         free(tmp);
         err_set(e, ERR_IO, "cannot write %s: %s", path,
-                closed < 0 ? "HDF5 close failed" : strerror(saved));
+                saved ? strerror(saved) : "HDF5 close failed");
         return ERR_IO;
     }
     free(tmp);

@@ -80,6 +80,11 @@ struct fmt_archive_frame {
 int fmt_archive_put_frame(struct fmt_archive *ar,
                           const struct fmt_archive_frame *f, struct err *e);
 
+/* Set HDF5 up for the archive: no error printing, and no clean-up at exit
+ * (a file whose close failed on a full disk crashes it).  The archive's
+ * functions call it; any other code calling HDF5 calls it first. */
+void fmt_hdf5_init(void);
+
 /* rec as an archive would give it back: each field of a typed column
  * (FMT_DBL, FMT_INT in the kind's schema) parsed and printed again (fmt_dtoa,
  * %d), so "1.50" becomes "1.5"; other fields unchanged.  fields and num

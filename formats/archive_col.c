@@ -10,8 +10,10 @@
  * shuffle, deflate and Fletcher32; every one tracks its attributes' creation order (netCDF-4 needs it) and
  * carries long_name, units (numbers) and _FillValue (numbers that can be
  * missing). */
+#include "archive.h"
 #include "archive_int.h"
 
+#include <errno.h>
 #include <math.h>
 #include <zlib.h>
 #include <stdio.h>
@@ -54,6 +56,22 @@ hid_t ar_str_type(size_t w)
         return -1;
     }
     return t;
+}
+
+void fmt_hdf5_init(void)
+{
+    static int done;
+    if (done)
+        return;
+    done = 1;
+    /* No cleanup at exit: after a write failed (a full disk), H5Fclose
+     * fails and leaves the file half closed, and HDF5's exit handler then
+     * crashes on it (H5F__close_cb).  Every archive and reader is closed
+     * explicitly, so the handler has nothing else to do.  It must come
+     * before any other HDF5 call (later it is refused and changes
+     * nothing). */
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
 }
 
 hid_t ar_vlen_str_type(void)
@@ -326,10 +344,13 @@ static int dset_append(hid_t d, hsize_t at, hsize_t n, hid_t mtype,
     return rc;
 }
 
+/* errno is cleared before each flush: what the write left names the
+ * cause (a full disk), when HDF5 got as far as the system. */
 static int io_fail(const struct ar_col *c, struct err *e)
 {
-    return err_set(e, ERR_IO, "cannot write dataset %s to the archive",
-                   c->link);
+    int saved = errno;
+    return err_set(e, ERR_IO, "cannot write dataset %s to the archive%s%s",
+                   c->link, saved ? ": " : "", saved ? strerror(saved) : "");
 }
 
 /* Pointers to the buffered strings (NUL-terminated in the arena). */
@@ -374,6 +395,7 @@ int ar_col_flush(struct ar_col *c, struct err *e)
 {
     if (c->n == 0 && c->dset >= 0)
         return 0;
+    errno = 0;
     if (c->dset < 0) {
         hid_t ft = file_type(c);
         c->dset = ft < 0 ? -1 : dset_create(c, ft, c->n);

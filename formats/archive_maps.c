@@ -15,6 +15,7 @@
  * the same name comes with another grid. */
 #include "archive_maps.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -127,9 +128,11 @@ int ar_maps_put(struct ar_maps *m, hid_t file, const char *case_id,
                        "the archive's first map", case_id);
     if (ar_col_full(&m->cases) && ar_col_flush(&m->cases, e) != 0)
         return e ? e->code : ERR_IO;
+    errno = 0;
     if (ar_slab_append(m->pressure, m->n, g->nv, g->nu, cells_Pa) != 0)
-        return err_set(e, ERR_IO, "cannot write the map of case '%s'",
-                       case_id);
+        return err_set(e, ERR_IO, "cannot write the map of case '%s'%s%s",
+                       case_id, errno ? ": " : "",
+                       errno ? strerror(errno) : "");
     m->n++;
     return ar_col_put_str(&m->cases, case_id, strlen(case_id), e);
 }
@@ -242,9 +245,11 @@ int ar_frames_put(struct ar_maps *m, hid_t file,
     struct ar_frameset *s = &m->sets[i];
     if (ar_col_full(&s->number) && ar_col_flush(&s->number, e) != 0)
         return e ? e->code : ERR_IO;
+    errno = 0;
     if (ar_slab_append(s->frames, s->n, f->rows, f->cols, f->cells) != 0)
-        return err_set(e, ERR_IO, "cannot write frame %ld of %s", f->frame,
-                       f->source);
+        return err_set(e, ERR_IO, "cannot write frame %ld of %s%s%s",
+                       f->frame, f->source, errno ? ": " : "",
+                       errno ? strerror(errno) : "");
     s->n++;
     ar_col_put_int(&s->number, f->frame);
     return 0;

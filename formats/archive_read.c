@@ -519,7 +519,7 @@ static void open_maps(struct fmt_archive_reader *rd)
 int fmt_archive_open(struct fmt_archive_reader **out, const char *path,
                      struct err *e)
 {
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    fmt_hdf5_init();
     struct fmt_archive_reader *rd = calloc(1, sizeof *rd);
     if (rd == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");

@@ -26,7 +26,7 @@ static int stopped(struct fmt_archive *ar, const char *out, struct err *e)
     int st = cli_report(e);
     fprintf(stderr, "%s: no archive written (%s left as it was)\n", cli_prog(),
             out);
-    pl_exit_now(st);
+    return st;
 }
 
 #define PL_DEFAULT_ROI "0:0.5" /* the whole backrest, as seat-compare */

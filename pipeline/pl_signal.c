@@ -27,10 +27,3 @@ int pl_signal_exit(void)
     int sig = pl_signal_flag;
     return 128 + sig;
 }
-
-void pl_exit_now(int status)
-{
-    fflush(stdout);
-    fflush(stderr);
-    _exit(status);
-}

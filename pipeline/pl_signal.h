@@ -16,10 +16,4 @@ void pl_signal_install(void);
  * 143 for SIGTERM), the shell's convention. */
 int pl_signal_exit(void);
 
-/* Flush stdio and end the process with status at once, without the atexit
- * handlers.  Used after an archive was aborted on a write error: HDF5's
- * own exit handler then tries to close the failed file a second time and
- * crashes (H5F__close_cb, seen on a full disk). */
-_Noreturn void pl_exit_now(int status);
-
 #endif
