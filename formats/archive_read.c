@@ -269,6 +269,7 @@ static const char *col_at(struct rd_col *c, hsize_t row)
     if (fs >= 0 && ms >= 0 && mt >= 0 &&
         H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, NULL, &n, NULL) >= 0)
         r = H5Dread(c->dset, mt, ms, fs, H5P_DEFAULT, c->buf);
+    int sum = r < 0 && failed_checksum(); /* before the next call clears it */
     if (fs >= 0)
         H5Sclose(fs);
     if (ms >= 0)
@@ -278,7 +279,7 @@ static const char *col_at(struct rd_col *c, hsize_t row)
     c->n = 0;
     c->bad_sum = 0;
     if (r < 0) {
-        c->bad_sum = failed_checksum();
+        c->bad_sum = sum;
         return NULL;
     }
     c->start = start;
@@ -496,24 +497,34 @@ static int load_headers(struct fmt_archive_reader *rd, hid_t records,
     return 0;
 }
 
-static void open_maps(struct fmt_archive_reader *rd)
+/* /maps, if the archive has it: 0, or -1 when it is there but unusable. */
+static int open_maps(struct fmt_archive_reader *rd)
 {
-    if (H5Lexists(rd->file, "maps", H5P_DEFAULT) <= 0 ||
-        H5Lexists(rd->file, "maps/pressure", H5P_DEFAULT) <= 0)
-        return;
-    rd->pressure = H5Dopen2(rd->file, "maps/pressure", H5P_DEFAULT);
-    if (H5Lexists(rd->file, "maps/case", H5P_DEFAULT) > 0 &&
-        (col_open(&rd->map_case, rd->file, "maps/case", "/maps/case") != 0 ||
-         rd->map_case.type != AR_STR))
-        col_close(&rd->map_case);
-    hid_t s = rd->pressure >= 0 ? H5Dget_space(rd->pressure) : -1;
+    htri_t has = H5Lexists(rd->file, "maps", H5P_DEFAULT);
+    if (has == 0)
+        return 0;
+    if (has < 0 || H5Lexists(rd->file, "maps/pressure", H5P_DEFAULT) <= 0 ||
+        (rd->pressure = H5Dopen2(rd->file, "maps/pressure", H5P_DEFAULT)) < 0)
+        return -1;
+    has = H5Lexists(rd->file, "maps/case", H5P_DEFAULT);
+    if (has < 0 ||
+        (has > 0 &&
+         (col_open(&rd->map_case, rd->file, "maps/case", "/maps/case") != 0 ||
+          rd->map_case.type != AR_STR)))
+        return -1;
+    hid_t s = H5Dget_space(rd->pressure);
     hsize_t dims[3] = {0, 0, 0};
-    if (s >= 0 && H5Sget_simple_extent_ndims(s) == 3) {
-        H5Sget_simple_extent_dims(s, dims, NULL);
+    int rc = -1;
+    if (s >= 0 && H5Sget_simple_extent_ndims(s) == 3 &&
+        H5Sget_simple_extent_dims(s, dims, NULL) == 3) {
         rd->n_maps = dims[0];
+        rc = 0;
     }
     if (s >= 0)
         H5Sclose(s);
+    if (rc == 0 && rd->map_case.dset >= 0 && rd->map_case.n_file != dims[0])
+        rc = -1; /* every map has its case id */
+    return rc;
 }
 
 int fmt_archive_open(struct fmt_archive_reader **out, const char *path,
@@ -564,7 +575,11 @@ int fmt_archive_open(struct fmt_archive_reader **out, const char *path,
         reader_free(rd);
         return rc;
     }
-    open_maps(rd);
+    if (open_maps(rd) != 0) {
+        rc = damaged(rd, e, "/maps");
+        reader_free(rd);
+        return rc;
+    }
     *out = rd;
     return 0;
 }
