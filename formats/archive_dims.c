@@ -7,6 +7,7 @@
 #include "archive_int.h"
 
 #include <hdf5_hl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -38,6 +39,8 @@ hid_t ar_dim_create(hid_t loc, const char *name, hsize_t len)
 hid_t ar_dim_coord(hid_t loc, const char *name, size_t n, double x0,
                    double dx, const char *long_name, const char *units)
 {
+    if (!isfinite(x0) || !isfinite(dx)) /* a discrete mat: no grid */
+        return ar_dim_create(loc, name, n);
     hsize_t len = n, chunk = n ? n : 1;
     double *x = malloc((n ? n : 1) * sizeof *x);
     hid_t s = H5Screate_simple(1, &len, NULL);

@@ -151,7 +151,8 @@ hid_t ar_vlen_str_type(void);
  * ar_dim_create: a dimension of len without values ("a netCDF dimension
  * but not a netCDF variable"), named name under loc.  ar_dim_coord: a
  * float64 coordinate variable name[n] of cell centres x0 + (i + 1/2) dx,
- * with long_name and units, made the scale of dimension name.  ar_dim_self
+ * with long_name and units, made the scale of dimension name (a dimension
+ * without values when x0 or dx is not finite: a discrete mat).  ar_dim_self
  * makes dataset d the scale of its own dimension name.  ar_dim_attach
  * attaches scale as dimension idx of d.  Each returns -1 on failure. */
 hid_t ar_dim_create(hid_t loc, const char *name, hsize_t len);

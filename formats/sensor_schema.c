@@ -12,7 +12,8 @@
      sizeof(((type *)0)->member), 0}
 
 /* sum, peak, mean and the contact mean are in the unit the record's `units`
- * column names (the file's), so their unit attribute is left empty. */
+ * column names (the file's), so their unit is left empty here: the archive
+ * takes it from that column ("counts" for raw readings). */
 /* clang-format off */
 static const struct fmt_field frame_fields[] = {
     F(struct sns_frame_rec, frame,             "1",   FMT_INT),
@@ -60,9 +61,9 @@ static const struct fmt_field metric_fields[] = {
     F(struct sns_metric_rec, mean_meas_Pa,     "Pa",    FMT_DBL),
     F(struct sns_metric_rec, peak_meas_Pa,     "Pa",    FMT_DBL),
     F(struct sns_metric_rec, std_meas_Pa,      "Pa",    FMT_DBL),
-    F(struct sns_metric_rec, mean_meas_raw,    "1",     FMT_DBL),
-    F(struct sns_metric_rec, peak_meas_raw,    "1",     FMT_DBL),
-    F(struct sns_metric_rec, std_meas_raw,     "1",     FMT_DBL),
+    F(struct sns_metric_rec, mean_meas_raw,    "counts",     FMT_DBL),
+    F(struct sns_metric_rec, peak_meas_raw,    "counts",     FMT_DBL),
+    F(struct sns_metric_rec, std_meas_raw,     "counts",     FMT_DBL),
     F(struct sns_metric_rec, err_mean,         "1",     FMT_DBL),
     F(struct sns_metric_rec, err_peak,         "1",     FMT_DBL),
     F(struct sns_metric_rec, err_std,          "1",     FMT_DBL),
@@ -70,7 +71,7 @@ static const struct fmt_field metric_fields[] = {
     F(struct sns_metric_rec, spd_meas_pct,     "%",     FMT_DBL),
     F(struct sns_metric_rec, r,                "1",     FMT_DBL),
     F(struct sns_metric_rec, gain,             "1",     FMT_DBL),
-    F(struct sns_metric_rec, gain_raw_per_Pa,  "Pa-1",  FMT_DBL),
+    F(struct sns_metric_rec, gain_raw_per_Pa,  "counts Pa-1",  FMT_DBL),
     F(struct sns_metric_rec, nrmse,            "1",     FMT_DBL),
     F(struct sns_metric_rec, peak_dist_m,      "m",     FMT_DBL),
     F(struct sns_metric_rec, cop_u_sim_m,      "m",     FMT_DBL),
@@ -88,7 +89,7 @@ static const struct fmt_field metric_fields[] = {
     F(struct sns_metric_rec, upper_meas,       "1",     FMT_DBL),
     F(struct sns_metric_rec, load_sim_N,       "N",     FMT_DBL),
     F(struct sns_metric_rec, load_meas_N,      "N",     FMT_DBL),
-    F(struct sns_metric_rec, load_meas_raw_m2, "m2",    FMT_DBL),
+    F(struct sns_metric_rec, load_meas_raw_m2, "counts m2",    FMT_DBL),
 };
 const struct fmt_schema sns_metric_schema = {
     "metric", metric_fields, sizeof metric_fields / sizeof metric_fields[0]};
