@@ -1,19 +1,26 @@
-/* archive.h - the HDF5 archive of ../shared/DESIGN.md ("The HDF5 archive").
+/* archive.h - the HDF5 archive of ../shared/DESIGN.md ("The HDF5 archive"),
+ * also a netCDF-4 file (format_version 2; layout in README.md):
  *
- *   /records/KIND/COLUMN   1-D datasets, one per column, chunked + deflate,
- *                          each with a `units` attribute (UDUNITS; "1" for
- *                          dimensionless, none for text); text as strings
+ *   /records/KIND/COLUMN   1-D datasets, one per column, along the
+ *                          dimension KIND (/records/KIND/KIND); numbers
+ *                          chunked + shuffle + deflate + Fletcher32, with
+ *                          units (UDUNITS; "1" dimensionless, "counts" raw)
+ *                          and _FillValue; text variable-length UTF-8
+ *                          strings checked by their text_crc32 attribute;
+ *                          every dataset has long_name
  *   /records/...           whatever is needed to give the stream back in its
  *                          original order, comments included (the
  *                          implementation documents it in README.md)
  *   /maps/pressure         float32 [case, v, u], one map per chunk, deflate;
  *                          attributes u0_m du_m v0_m dv_m units="Pa"
- *   /maps/case             the case id of each map
+ *   /maps/case, v, u       the coordinates: case ids, cell centres (m)
  *   /sensor/...            recorded frames compared against, with their grid
- *   root attributes        format ("seatsim-archive"), format_version,
- *                          program, program_version, command_line,
- *                          created (ISO 8601 UTC), and for each dataset file
- *                          the run read, its path and checksum
+ *   root attributes        Conventions (CF-1.10), title, history, source,
+ *                          references; format ("seatsim-archive"),
+ *                          format_version, program, program_version,
+ *                          command_line, created (ISO 8601 UTC), and for
+ *                          each dataset file the run read, its path and
+ *                          checksum
  *
  * Writing goes to a temporary file beside the final name, which
  * fmt_archive_commit renames into place; fmt_archive_abort (or any failure)
