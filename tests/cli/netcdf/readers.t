@@ -52,6 +52,7 @@ for a in $all; do
     ncdump -h $a.h5 > $a.cdl 2>&1 || { head $a.cdl; fail "ncdump -h $a.h5"; }
     grep -q "^netcdf $a {" $a.cdl || fail "ncdump -h $a.h5: no header"
     grep -q 'phony_dim' $a.cdl && fail "$a.h5 has dimensions without scales"
+    ncdump $a.h5 > /dev/null || fail "ncdump $a.h5 (the data)"
     h5dump -H $a.h5 > /dev/null || fail "h5dump -H $a.h5"
     seat-convert -i $a.h5 | grep -v '^##' > $a.stream || fail "seat-convert -i $a.h5"
 done
