@@ -52,6 +52,25 @@ if mount -t tmpfs -o size=64k tmpfs small 2>/dev/null; then
         umount small
     done
     [ $full -ge 3 ] || fail "the disk filled only $full times: sizes too large"
+    # a disk just too small for the finished archive: it fills at the end,
+    # when the close writes the last metadata
+    seat-convert -i big.csv -o fits.h5 || fail "fits.h5"
+    seat-pipeline --posture normal,erected --recline 90:180:4 -q -o fits2.h5 ||
+        fail "fits2.h5"
+    for f in fits.h5 fits2.h5; do
+        kb=$(( $(wc -c < $f) / 1024 - 8 ))
+        mount -t tmpfs -o size=${kb}k tmpfs small || fail "mount ${kb}k"
+        if [ $f = fits.h5 ]; then
+            seat-convert -i big.csv -o small/x.h5 2>err
+        else
+            seat-pipeline --posture normal,erected --recline 90:180:4 -q -o small/x.h5 2>err
+        fi
+        st=$?
+        [ $st = 74 ] || { cat err; fail "$f in ${kb}k: exit $st, want 74"; }
+        check $st small err "$f in ${kb}k"
+        grep -q 'No space left on device' err || fail "$f: no cause in: $(cat err)"
+        umount small
+    done
 else
     echo "no tmpfs (not root?): only the ulimit -f part"
 fi
