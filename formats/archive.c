@@ -74,6 +74,8 @@ struct fmt_archive {
     size_t n_inputs;
     char **input_paths;
     unsigned long *input_crc;
+    char **extra;        /* fmt_archive_root_attr: name, value, ... */
+    size_t n_extra;
 };
 
 static void hdf5_quiet(void)
@@ -191,6 +193,9 @@ static void ar_free(struct fmt_archive *ar)
         free(ar->input_paths[i]);
     free(ar->input_paths);
     free(ar->input_crc);
+    for (size_t i = 0; i < ar->n_extra; i++)
+        free(ar->extra[i]);
+    free(ar->extra);
     free(ar->program);
     free(ar->version);
     free(ar->command_line);
@@ -707,6 +712,23 @@ int fmt_archive_put_frame(struct fmt_archive *ar,
 
 /* --- commit ---------------------------------------------------------------- */
 
+int fmt_archive_root_attr(struct fmt_archive *ar, const char *name,
+                          const char *value, struct err *e)
+{
+    char **x = realloc(ar->extra, (ar->n_extra + 2) * sizeof *x);
+    if (x == NULL)
+        return err_set(e, ERR_NOMEM, "out of memory");
+    ar->extra = x;
+    if ((x[ar->n_extra] = dupstr(name)) == NULL)
+        return err_set(e, ERR_NOMEM, "out of memory");
+    if ((x[ar->n_extra + 1] = dupstr(value)) == NULL) {
+        free(x[ar->n_extra]);
+        return err_set(e, ERR_NOMEM, "out of memory");
+    }
+    ar->n_extra += 2;
+    return 0;
+}
+
 static int write_headers(struct fmt_archive *ar, struct err *e)
 {
     struct ar_col hc;
@@ -746,6 +768,8 @@ static int write_root_attrs(struct fmt_archive *ar)
               ar_attr_str(f, "program_version", ar->version) ||
               ar_attr_str(f, "command_line", ar->command_line) ||
               ar_attr_str(f, "created", ar->created);
+    for (size_t i = 0; !bad && i < ar->n_extra; i += 2)
+        bad = ar_attr_str(f, ar->extra[i], ar->extra[i + 1]);
     if (!bad && ar->n_inputs > 0) {
         bad = ar_attr_strv(f, "input_paths", ar->n_inputs,
                            (const char *const *)ar->input_paths);

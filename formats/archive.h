@@ -90,6 +90,11 @@ int fmt_archive_put_frame(struct fmt_archive *ar,
 int fmt_archive_canon(const struct fmt_record *rec, struct fmt_record *out,
                       char **fields, char (*num)[32], struct err *e);
 
+/* One more root attribute (a string), written at commit; seat-pipeline
+ * records its sweep and shard there (pipeline/pl_merge.c reads them). */
+int fmt_archive_root_attr(struct fmt_archive *ar, const char *name,
+                          const char *value, struct err *e);
+
 /* Flush, write the root attributes, close and rename into place. */
 int fmt_archive_commit(struct fmt_archive *ar, struct err *e);
 void fmt_archive_abort(struct fmt_archive *ar);

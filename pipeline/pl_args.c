@@ -1,10 +1,13 @@
 /* pl_args.c - seat-pipeline's options and help (see pl_cmd.h). */
+#include <errno.h>
 #include <getopt.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "csvline.h"
 #include "pl_cmd.h"
 #include "pl_source.h"
 
@@ -44,7 +47,10 @@ const char pl_usage_run[] =
     "      --roi V0:V1[,U0:U1]  region compared, m (default 0:0.5)\n"
     "  -j, --jobs N           worker threads (default: every CPU when there are\n"
     "                         more than 2000 cases, else 1)\n"
-    "      --shard K/N        only the K-th of N equal parts (case ids stay)\n"
+    "      --shard K/N        only the K-th of N equal parts (case ids stay);\n"
+    "                         in a Slurm job array the default is the array\n"
+    "                         task's (SLURM_ARRAY_TASK_ID, _COUNT, _MIN), and\n"
+    "                         %a in -o becomes SLURM_ARRAY_TASK_ID (docs/cluster.md)\n"
     "      --via-pipes        run the stage programs joined by pipes instead\n"
     "  -n, --dry-run          print the equivalent shell pipeline and exit\n"
     "  -q, --quiet            no stderr line per failed case\n"
@@ -82,6 +88,121 @@ enum {
     OPT_SHARD, OPT_PIPES, OPT_VERSION, OPT_ROOT, OPT_FIGURES, OPT_PROGRESS,
     OPT_NO_PROGRESS, OPT_CASE, OPT_ROI, OPT_STATS
 };
+
+/* The environment is hostile: show at most 40 printable characters. */
+static const char *shown(const char *s, char *buf, size_t n)
+{
+    size_t i = 0;
+    for (; s[i] && i < 40 && i + 1 < n; i++)
+        buf[i] = s[i] >= 0x20 && s[i] < 0x7f ? s[i] : '?';
+    buf[i] = '\0';
+    return buf;
+}
+
+/* A whole number >= lo from environment variable name; else exit 64. */
+static unsigned long long env_number(const char *name, unsigned long long lo,
+                                     unsigned long long dflt)
+{
+    const char *v = getenv(name);
+    char buf[48], *end;
+    if (v == NULL)
+        return dflt;
+    errno = 0;
+    unsigned long long x = strtoull(v, &end, 10);
+    if (*v < '0' || *v > '9' || *end || errno == ERANGE || x < lo ||
+        x > SIZE_MAX)
+        cli_usage_error("%s='%s' is not a whole number >= %llu (from the "
+                        "Slurm job array; or give --shard K/N)", name,
+                        shown(v, buf, sizeof buf), lo);
+    return x;
+}
+
+/* No --shard: a Slurm job array task runs its own part, K-th of
+ * SLURM_ARRAY_TASK_COUNT, counted from SLURM_ARRAY_TASK_MIN in steps of
+ * SLURM_ARRAY_TASK_STEP (`--array=1-32` and `--array=0-31` both work). */
+static void shard_from_slurm(struct pl_opts *o)
+{
+    if (getenv("SLURM_ARRAY_TASK_ID") == NULL)
+        return;
+    if (getenv("SLURM_ARRAY_TASK_COUNT") == NULL)
+        cli_usage_error("SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT "
+                        "is not: give --shard K/N");
+    unsigned long long id = env_number("SLURM_ARRAY_TASK_ID", 0, 0);
+    unsigned long long n = env_number("SLURM_ARRAY_TASK_COUNT", 1, 1);
+    unsigned long long min = env_number("SLURM_ARRAY_TASK_MIN", 0, 0);
+    unsigned long long step = env_number("SLURM_ARRAY_TASK_STEP", 1, 1);
+    if (id < min || (id - min) % step != 0 || (id - min) / step >= n)
+        cli_usage_error("SLURM_ARRAY_TASK_ID=%llu is not one of the %llu tasks "
+                        "%llu, %llu, ... of the job array "
+                        "(SLURM_ARRAY_TASK_MIN, _STEP, _COUNT): give --shard K/N",
+                        id, n, min, min + step);
+    o->shard_k = (size_t)((id - min) / step + 1);
+    o->shard_n = (size_t)n;
+    o->shard_slurm = 1;
+}
+
+/* -o part-%a.h5 in a job array: %a is SLURM_ARRAY_TASK_ID, as in sbatch's
+ * own file names (%% is a %). */
+static void expand_task_id(struct pl_opts *o)
+{
+    static char out[4096];
+    const char *id = getenv("SLURM_ARRAY_TASK_ID");
+    size_t n = 0;
+    if (!o->out_path || !strchr(o->out_path, '%'))
+        return;
+    for (const char *p = o->out_path; *p; p++) {
+        const char *add = p[0] == '%' && p[1] == 'a' ? id
+                        : p[0] == '%' && p[1] == '%' ? "%" : NULL;
+        size_t len = add ? strlen(add) : 1;
+        if (n + len + 1 > sizeof out)
+            cli_usage_error("-o: the name is too long");
+        memcpy(out + n, add ? add : p, len);
+        n += len;
+        p += add != NULL;
+    }
+    out[n] = '\0';
+    o->out_path = out;
+}
+
+/* Field s of a CSV line in buf, a comma before it but the first. */
+static int key_add(char **buf, size_t *len, size_t *cap, const char *s)
+{
+    if (fmt_grow((void **)buf, cap, *len + 2, 1) != 0)
+        return -1;
+    if (*len)
+        (*buf)[(*len)++] = ',';
+    if (fmt_csv_append_field(buf, len, cap, s) != 0 ||
+        fmt_grow((void **)buf, cap, *len + 1, 1) != 0)
+        return -1;
+    (*buf)[*len] = '\0';
+    return 0;
+}
+
+int pl_opts_sweep_key(const struct pl_opts *o, char **out)
+{
+    char *buf = NULL, num[64];
+    size_t len = 0, cap = 0;
+    int bad = key_add(&buf, &len, &cap, "sweep");
+    for (int i = 0; i < o->sweep.argc; i++)
+        bad |= key_add(&buf, &len, &cap, o->sweep.argv[i]);
+    /* -i, --sensor, --sensor-layout and the datasets are checksummed in
+     * input_crc32; here only whether they were given */
+    snprintf(num, sizeof num, "%.17g", o->cell_mm);
+    const char *rest[] = {"input", o->in_path ? "yes" : "no",
+                          "grid-mm", num,
+                          "no-maps", o->no_maps ? "yes" : "no",
+                          "sensor", o->sensor ? "yes" : "no",
+                          "sensor-layout", o->sensor_layout ? "yes" : "no",
+                          "roi", o->roi ? o->roi : ""};
+    for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++)
+        bad |= key_add(&buf, &len, &cap, rest[i]);
+    if (bad) {
+        free(buf);
+        return -1;
+    }
+    *out = buf;
+    return 0;
+}
 
 void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
 {
@@ -178,6 +299,14 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
                         o->out_path);
     if (o->in_path && o->sweep.argc)
         cli_usage_error("-i FILE and case options exclude each other");
+    if (!o->shard_n && !o->dry_run) {
+        shard_from_slurm(o);
+        if (o->shard_slurm && o->via_pipes)
+            cli_usage_error("--via-pipes cannot run a shard, and this is a "
+                            "task of a Slurm job array (SLURM_ARRAY_TASK_ID)");
+        if (o->shard_slurm)
+            expand_task_id(o);
+    }
     if (o->via_pipes && (o->in_path || o->shard_n))
         cli_usage_error("--via-pipes takes case options, without -i or --shard");
 }

@@ -10,6 +10,10 @@
  * subcommand or the program); usage errors exit 64. */
 void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o);
 
+/* The options that make a sweep what it is (not -o, --shard, -j, ...), as
+ * one CSV line (malloc'd): shards of one sweep have the same key. */
+int pl_opts_sweep_key(const struct pl_opts *o, char **out);
+
 int pl_cmd_run(struct pl_opts *o);
 int pl_cmd_paper(struct pl_opts *o);
 int pl_cmd_merge(int argc, char **argv);

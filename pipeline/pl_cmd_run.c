@@ -2,6 +2,7 @@
  * archive, in process or through the stage programs (--via-pipes). */
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "archive.h"
@@ -75,6 +76,29 @@ static int open_source(struct pl_opts *o, struct pl_setup *s,
     return 0;
 }
 
+/* Root attributes that let `merge` check its shards: the sweep's key,
+ * and for a shard which part of it this is (global case numbers). */
+static int shard_attrs(struct fmt_archive *ar, const struct pl_opts *o,
+                       const struct pl_source *src, struct err *e)
+{
+    char *key = NULL, k[64], first[32], n[32], total[32];
+    if (pl_opts_sweep_key(o, &key) != 0)
+        return err_set(e, ERR_NOMEM, "out of memory");
+    int rc = fmt_archive_root_attr(ar, "sweep", key, e);
+    free(key);
+    if (rc != 0 || !o->shard_n)
+        return rc;
+    snprintf(k, sizeof k, "%zu/%zu", o->shard_k, o->shard_n);
+    snprintf(first, sizeof first, "%zu", src->lo + 1);
+    snprintf(n, sizeof n, "%zu", src->hi - src->lo);
+    snprintf(total, sizeof total, "%zu", src->n_total);
+    if ((rc = fmt_archive_root_attr(ar, "shard", k, e)) == 0 &&
+        (rc = fmt_archive_root_attr(ar, "shard_first_case", first, e)) == 0 &&
+        (rc = fmt_archive_root_attr(ar, "shard_n_cases", n, e)) == 0)
+        rc = fmt_archive_root_attr(ar, "sweep_n_cases", total, e);
+    return rc;
+}
+
 int pl_cmd_run(struct pl_opts *o)
 {
     static struct pl_setup s; /* large: the model and its seats */
@@ -121,7 +145,8 @@ int pl_cmd_run(struct pl_opts *o)
         pl_source_close(&src);
         return cli_report(&e);
     }
-    if (o->sensor && pl_sensor_put_frame(ar, &sn, &e) != 0)
+    if (shard_attrs(ar, o, &src, &e) != 0 ||
+        (o->sensor && pl_sensor_put_frame(ar, &sn, &e) != 0))
         return stopped(ar, o->out_path, &e);
     memset(&ro, 0, sizeof ro);
     if (o->sensor) {

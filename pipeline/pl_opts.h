@@ -23,6 +23,7 @@ struct pl_opts {
     int no_maps;             /* --no-maps */
     int jobs;                /* -j; 0: by the sweep's size */
     size_t shard_k, shard_n; /* --shard K/N; 0: whole */
+    int shard_slurm;         /* 1: shard_k/_n from a Slurm job array */
     int via_pipes;           /* --via-pipes */
     int dry_run;             /* -n */
     int quiet;               /* -q: no line per failed case */

@@ -1,6 +1,7 @@
 /* pl_source.c - the cases of a run (see pl_source.h). */
 #include "pl_source.h"
 
+#include <errno.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,11 +92,13 @@ int pl_shard_parse(const char *arg, size_t *k, size_t *n)
 
     if (!arg || *arg < '0' || *arg > '9')
         return -1;
+    errno = 0;
     kk = strtoull(arg, &end, 10);
     if (*end != '/' || end[1] < '0' || end[1] > '9')
         return -1;
     nn = strtoull(end + 1, &end, 10);
-    if (*end || nn < 1 || kk < 1 || kk > nn)
+    if (errno == ERANGE || *end || nn < 1 || kk < 1 || kk > nn ||
+        nn > SIZE_MAX)
         return -1;
     *k = (size_t)kk;
     *n = (size_t)nn;
