@@ -21,9 +21,12 @@
 #include "err.h"
 #include "schema.h"
 
-/* SNS_JSON: PoPu in-bed maps (one JSON object of snapshots). */
+/* SNS_JSON: PoPu in-bed maps (one JSON object of snapshots).
+ * SNS_ARCHIVE: the frames a seatsim archive holds in /sensor
+ * (sensor_archive.h), recognised by the HDF5 signature. */
 enum sns_format {
-    SNS_AUTO, SNS_TEKSCAN, SNS_XSENSOR, SNS_DISCRETE, SNS_MATRIX, SNS_JSON
+    SNS_AUTO, SNS_TEKSCAN, SNS_XSENSOR, SNS_DISCRETE, SNS_MATRIX, SNS_JSON,
+    SNS_ARCHIVE
 };
 
 /* The pressure unit a file states.  SNS_RAW: uncalibrated counts. */
@@ -103,7 +106,9 @@ struct sns_frame {
 struct sns_source;
 
 /* Open path (or an open stream f that the source does not close, name for
- * messages) and index its frames.  Every frame is checked here, so a bad
+ * messages) and index its frames.  A path that is an archive gives the
+ * frames of its /sensor (one set: one pad; several sets with the same
+ * frame numbers: one pad each; a discrete mat needs its layout).  Every frame is checked here, so a bad
  * file fails at open with file, line and what was expected (ERR_DATA);
  * ERR_NOINPUT if path cannot be opened. */
 int sns_open(struct sns_source **out, const char *path,
@@ -131,7 +136,8 @@ long sns_find(const struct sns_source *s, long number);
 
 void sns_close(struct sns_source *s);
 
-/* Names: "tekscan", "xsensor", "discrete", "matrix", "json"; "raw", "Pa", "kPa", "mmHg". */
+/* Names: "tekscan", "xsensor", "discrete", "matrix", "json", "archive";
+ * "raw", "Pa", "kPa", "mmHg". */
 const char *sns_format_name(enum sns_format f);
 int sns_format_parse(const char *s, enum sns_format *out);
 const char *sns_units_name(enum sns_units u);

@@ -90,8 +90,12 @@ struct sns_index {
     long number;
 };
 
+struct sns_archive;
+
 struct sns_source {
     struct sns_lines l;
+    struct sns_archive *arch;      /* frames of an archive's /sensor, or NULL */
+    float *arch_cells;             /* one frame read from it */
     FILE *owned;               /* closed at sns_close */
     const struct sns_reader *rd;
     struct sns_options opt;
@@ -118,6 +122,12 @@ struct sns_source {
     struct sns_index *idx;
     size_t n, cap;
 };
+
+/* An archive's /sensor as a source (sensor_archive.c); and reading frame
+ * index of it into s->pad[]. */
+int sns_archive_source(struct sns_source **out, const char *path,
+                       const struct sns_options *o, struct err *e);
+int sns_archive_block(struct sns_source *s, size_t index, struct err *e);
 
 /* Make pad k hold rows x cols cells (NaN-filled), reset its vendor
  * figures, set n_pads = k + 1 if larger. */

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sensor_archive.h"
 #include "units.h"
 
 void sns_options_init(struct sns_options *o)
@@ -20,8 +21,9 @@ void sns_options_init(struct sns_options *o)
     o->skip_lines = -1;
 }
 
-static const char *const format_names[] = {"auto",     "tekscan", "xsensor",
-                                           "discrete", "matrix",  "json"};
+static const char *const format_names[] = {"auto",   "tekscan", "xsensor",
+                                           "discrete", "matrix", "json",
+                                           "archive"};
 #define N_FORMATS (sizeof format_names / sizeof format_names[0])
 
 const char *sns_format_name(enum sns_format f)
@@ -145,6 +147,7 @@ static const struct sns_reader *reader_for(enum sns_format f)
     case SNS_DISCRETE: return &sns_discrete_reader;
     case SNS_MATRIX: return &sns_matrix_reader;
     case SNS_JSON: return &sns_json_reader;
+    case SNS_ARCHIVE: break;
     case SNS_AUTO: break;
     }
     return NULL;
@@ -225,6 +228,11 @@ int sns_open_stream(struct sns_source **out, FILE *f, const char *name,
         sns_options_init(&opt);
     enum sns_format fmt = opt.format == SNS_AUTO ? detect(head, &opt)
                                                  : opt.format;
+    if (fmt == SNS_ARCHIVE) {
+        err_set(e, ERR_USAGE, "an archive's frames are read by its file name");
+        err_at(e, name, 0);
+        return ERR_USAGE;
+    }
     if (fmt == SNS_DISCRETE && opt.layout == NULL) {
         err_set(e, ERR_USAGE, "a discrete-sensor file needs a layout file");
         return ERR_USAGE;
@@ -254,6 +262,9 @@ int sns_open_stream(struct sns_source **out, FILE *f, const char *name,
 int sns_open(struct sns_source **out, const char *path,
              const struct sns_options *o, struct err *e)
 {
+    if ((o && o->format == SNS_ARCHIVE) ||
+        ((!o || o->format == SNS_AUTO) && sns_is_hdf5(path)))
+        return sns_archive_source(out, path, o, e);
     FILE *f = fopen(path, "rb");
     if (f == NULL) {
         err_set(e, ERR_NOINPUT, "cannot open sensor file %s: %s", path,
@@ -276,6 +287,8 @@ void sns_close(struct sns_source *s)
     if (s == NULL)
         return;
     sns_lines_close(&s->l);
+    sns_archive_close(s->arch);
+    free(s->arch_cells);
     for (int k = 0; k < SNS_MAX_PADS; k++)
         free(s->pad[k].cells);
     free(s->idx);
@@ -342,6 +355,13 @@ int sns_read(struct sns_source *s, size_t index, int pad,
                        s->pads);
     if (s->cur != (long)index) {
         s->cur = -1;
+        if (s->arch) {
+            if (sns_archive_block(s, index, e) != 0)
+                return e->code;
+            s->cur = (long)index;
+            *out = &s->pad[pad - 1];
+            return 0;
+        }
         if (sns_lines_seek(&s->l, s->idx[index].off, s->idx[index].line, e))
             return e->code;
         s->seq = (long)index;

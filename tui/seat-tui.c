@@ -2,12 +2,14 @@
  * frames.  main() parses options, loads the model's datasets and the sensor
  * file, and hands over to the key loop (tui_term_run), or draws one screen
  * as text (--dump), or times the full cycle (--bench).  See README.md. */
+#include <errno.h>
 #include <getopt.h>
 #include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "body_data.h"
 #include "cli.h"
@@ -17,6 +19,7 @@
 
 static const char usage[] =
     "usage: seat-tui [CASE OPTIONS] [--sensor FILE [--frame N]] [--roi V0:V1[,U0:U1]]\n"
+    "       seat-tui -i ARCHIVE.h5 [CASE OPTIONS] [--frame N] ...\n"
     "       seat-tui --dump [--size COLSxROWS] [CASE OPTIONS] ...\n"
     "       seat-tui --bench N [--size COLSxROWS] [CASE OPTIONS] ...\n"
     "Step through recline angles, postures, bodies, tilt and friction and see the\n"
@@ -37,13 +40,17 @@ static const char usage[] =
     "                      E(P) materials files (default datasets/materials/\n"
     "                      paper-cushion.csv and paper-tissue.csv)\n"
     "Sensor:\n"
-    "  --sensor FILE       recorded frames (Tekscan, XSENSOR, discrete, matrix)\n"
+    "  --sensor FILE       recorded frames (Tekscan, XSENSOR, discrete, matrix,\n"
+    "                      or the /sensor frames of an archive)\n"
+    "  -i, --input ARCHIVE.h5  the recorded frames an archive holds (/sensor,\n"
+    "                      e.g. results/paper.h5); as --sensor ARCHIVE.h5\n"
     "  --layout FILE       sensor layout of a discrete mat (default\n"
     "                      datasets/sensors/sensomative-backrest.csv when needed)\n"
     "  --place FILE        where the mat lies on the backrest (sidecar table:\n"
     "                      u0_m,v0_m,up,mirror,Pa_per_count); default: a grid\n"
     "                      mat centred on the mid-line and on the ROI's height\n"
-    "  --format NAME       tekscan, xsensor, discrete or matrix (default: guess)\n"
+    "  --format NAME       tekscan, xsensor, discrete, matrix or archive\n"
+    "                      (default: guess)\n"
     "  --frame N           first frame shown, as the file numbers it\n"
     "  --pad N             pad of a multi-pad file (XSENSOR insoles; default 1)\n"
     "  --roi V0:V1[,U0:U1] region of interest, m (default 0.08:0.2, the lumbar band)\n"
@@ -108,6 +115,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {"seat-material", required_argument, NULL, OPT_SEAT_MAT},
         {"body-material", required_argument, NULL, OPT_BODY_MAT},
         {"sensor", required_argument, NULL, OPT_SENSOR},
+        {"input", required_argument, NULL, 'i'},
         {"layout", required_argument, NULL, OPT_LAYOUT},
         {"place", required_argument, NULL, OPT_PLACE},
         {"format", required_argument, NULL, OPT_FORMAT},
@@ -123,7 +131,8 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     int c, size_given = 0;
-    while ((c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    const char *archive = NULL;
+    while ((c = getopt_long(argc, argv, "hi:", longopts, NULL)) != -1) {
         switch (c) {
         case OPT_POSTURE: o->posture = optarg; break;
         case OPT_RECLINE: o->recline_deg = cli_opt_double(optarg, "--recline", 90, 180); break;
@@ -138,6 +147,7 @@ static void parse(int argc, char **argv, struct opts *o)
         case OPT_SEAT_MAT: o->seat_mat = optarg; break;
         case OPT_BODY_MAT: o->body_mat = optarg; break;
         case OPT_SENSOR: o->sensor.path = optarg; break;
+        case 'i': archive = optarg; break;
         case OPT_LAYOUT: o->sensor.layout = optarg; break;
         case OPT_PLACE: o->sensor.place = optarg; break;
         case OPT_FORMAT: o->sensor.format = optarg; break;
@@ -155,6 +165,18 @@ static void parse(int argc, char **argv, struct opts *o)
     }
     if (optind < argc)
         cli_usage_error("unexpected argument '%s'", argv[optind]);
+    if (archive && o->sensor.path)
+        cli_usage_error("-i ARCHIVE and --sensor FILE exclude each other");
+    if (archive && access(archive, F_OK) != 0) {
+        fprintf(stderr, "%s: %s: cannot open: %s\n", cli_prog(), archive,
+                strerror(errno));
+        exit(err_status(ERR_NOINPUT));
+    }
+    if (archive && !cli_is_hdf5(archive))
+        cli_usage_error("-i %s: not an archive (a sensor export goes with "
+                        "--sensor FILE)", archive);
+    if (archive)
+        o->sensor.path = archive;
     if (o->dump && o->bench)
         cli_usage_error("--dump and --bench exclude each other");
     if (o->bench && !size_given) {
