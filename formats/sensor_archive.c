@@ -230,7 +230,11 @@ int sns_archive_open(struct sns_archive **out, const char *path,
     if (a == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
     a->path = path;
-    a->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    /* the fclose degree of archive_read.c: the file may be open there too */
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+    a->file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
+    H5Pclose(fapl);
     char fmt[64];
     int rc = 0;
     if (a->file < 0)

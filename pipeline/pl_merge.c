@@ -1,11 +1,13 @@
-/* pl_merge.c - `seat-pipeline merge -o OUT.h5 SHARD.h5...`: join shard
- * archives into one.  When every shard starts with a sweep id (c000001
- * style, the global ids --shard keeps), shards are ordered by it, so the
- * records come out in case order whatever the order given; otherwise (case
- * files name their own ids) they are taken in the order given.  Maps follow
- * in the same order.  The shards'
- * provenance comments are kept as records; the root attributes name the
- * merge and checksum every shard.  Also `seat-pipeline ingest`. */
+/* pl_merge.c - `seat-pipeline merge [--virtual] -o OUT.h5 SHARD.h5...`:
+ * join shard archives into one.  pl_merge_check.c checks that they are the
+ * parts of one sweep and puts them in order (by K of --shard K/N; archives
+ * of other runs by their first case id when all are sweep ids c000001...,
+ * else as given).  The copying merge goes through the archive writer, so
+ * whatever attributes it gives a column, map or frame the merge gives
+ * too: records in order (the shards' provenance comments kept as
+ * records), then each shard's maps, then its /sensor frames not already
+ * written.  The root attributes name the merge and checksum every shard.
+ * --virtual is pl_merge_vds.c.  Also `seat-pipeline ingest`. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,56 +17,104 @@
 #include "cli.h"
 #include "pl_cmd.h"
 #include "pl_ingest.h"
+#include "pl_merge.h"
 #include "pl_setup.h"
 #include "pl_signal.h"
+#include "sensor_archive.h"
 
-struct shard {
-    const char *path;
-    char first_id[SEAT_ID_LEN];
+/* A recorded frame already in the merge: the same set and number. */
+struct frame_key {
+    char *source, *pad, *units;
+    size_t rows, cols;
+    double u0_m, v0_m, du_m, dv_m;
+    long number;
 };
 
-static int first_case(const char *path, char *id, size_t n, struct err *e)
-{
-    struct fmt_archive_reader *rd = NULL;
-    const struct fmt_record *rec;
-    int r;
+struct frame_keys {
+    struct frame_key *v;
+    size_t n;
+};
 
-    id[0] = 0;
-    if (fmt_archive_open(&rd, path, e) != 0)
-        return e->code;
-    while ((r = fmt_archive_next(rd, &rec, e)) == 1) {
-        if (!rec->is_comment && strcmp(rec->kind, "case") == 0) {
-            const char *s = fmt_record_str(rec, "id");
-            snprintf(id, n, "%s", s ? s : "");
+static int same_double(double a, double b)
+{
+    return a == b || (a != a && b != b);
+}
+
+static int key_match(const struct frame_key *k,
+                     const struct sns_archive_set *s, long number)
+{
+    return k->number == number && strcmp(k->source, s->source) == 0 &&
+           strcmp(k->pad, s->pad) == 0 && strcmp(k->units, s->units) == 0 &&
+           k->rows == s->rows && k->cols == s->cols &&
+           same_double(k->u0_m, s->u0_m) && same_double(k->v0_m, s->v0_m) &&
+           same_double(k->du_m, s->du_m) && same_double(k->dv_m, s->dv_m);
+}
+
+/* 1 if seen before; else remembered (0), or -1 out of memory. */
+static int frame_seen(struct frame_keys *ks, const struct sns_archive_set *s,
+                      long number)
+{
+    for (size_t i = 0; i < ks->n; i++)
+        if (key_match(&ks->v[i], s, number))
+            return 1;
+    struct frame_key *v = realloc(ks->v, (ks->n + 1) * sizeof *v);
+    if (v == NULL)
+        return -1;
+    ks->v = v;
+    struct frame_key *k = &v[ks->n];
+    *k = (struct frame_key){strdup(s->source), strdup(s->pad),
+                            strdup(s->units), s->rows, s->cols, s->u0_m,
+                            s->v0_m, s->du_m, s->dv_m, number};
+    ks->n++;
+    return k->source && k->pad && k->units ? 0 : -1;
+}
+
+static void frame_keys_free(struct frame_keys *ks)
+{
+    for (size_t i = 0; i < ks->n; i++) {
+        free(ks->v[i].source);
+        free(ks->v[i].pad);
+        free(ks->v[i].units);
+    }
+    free(ks->v);
+}
+
+/* The shard's /sensor frames not in the merge yet (shards of one sweep
+ * all hold the same frame: it is written once). */
+static int copy_frames(struct fmt_archive *ar, const char *path,
+                       struct frame_keys *ks, struct err *e)
+{
+    struct sns_archive *sa = NULL;
+    float *cells = NULL;
+    int rc = sns_archive_open(&sa, path, e);
+    for (size_t k = 0; rc == 0 && k < sns_archive_n_sets(sa); k++) {
+        const struct sns_archive_set *s = sns_archive_set(sa, k);
+        float *p = realloc(cells, s->rows * s->cols * sizeof *p);
+        if (p == NULL) {
+            rc = err_set(e, ERR_NOMEM, "out of memory");
             break;
         }
+        cells = p;
+        for (size_t i = 0; rc == 0 && i < s->n; i++) {
+            int seen = frame_seen(ks, s, s->number[i]);
+            if (seen < 0)
+                rc = err_set(e, ERR_NOMEM, "out of memory");
+            if (seen != 0)
+                continue;
+            struct fmt_archive_frame fr = {
+                s->source, s->number[i], s->pad, s->rows, s->cols, s->u0_m,
+                s->v0_m, s->du_m, s->dv_m, s->units, cells};
+            if ((rc = sns_archive_read(sa, k, i, cells, e)) == 0)
+                rc = fmt_archive_put_frame(ar, &fr, e);
+        }
     }
-    fmt_archive_close(rd);
-    return r < 0 ? e->code : 0;
-}
-
-/* A sweep id: 'c' and digits. */
-static int is_sweep_id(const char *id)
-{
-    if (id[0] != 'c' || !id[1])
-        return 0;
-    for (const char *p = id + 1; *p; p++)
-        if (*p < '0' || *p > '9')
-            return 0;
-    return 1;
-}
-
-static int by_first_id(const void *a, const void *b)
-{
-    const struct shard *x = a, *y = b;
-    size_t lx = strlen(x->first_id), ly = strlen(y->first_id);
-    if (lx != ly) /* c000010 after c000009; longer ids after shorter */
-        return lx < ly ? -1 : 1;
-    return strcmp(x->first_id, y->first_id);
+    free(cells);
+    sns_archive_close(sa);
+    return rc;
 }
 
 static int copy_shard(struct fmt_archive *ar, const char *path, float **cells,
-                      size_t *cap, struct err *e)
+                      size_t *cap, struct frame_keys *ks, struct err *e)
 {
     struct fmt_archive_reader *rd = NULL;
     const struct fmt_record *rec;
@@ -103,16 +153,28 @@ static int copy_shard(struct fmt_archive *ar, const char *path, float **cells,
     }
 out:
     fmt_archive_close(rd);
-    return rc;
+    return rc ? rc : copy_frames(ar, path, ks, e);
 }
 
 static _Noreturn void merge_usage(void)
 {
-    fputs("usage: seat-pipeline merge -o OUT.h5 SHARD.h5...\n"
+    fputs("usage: seat-pipeline merge [--virtual] -o OUT.h5 SHARD.h5...\n"
           "Join the archives of `seat-pipeline --shard K/N` runs into one:\n"
-          "records in case order (shards are sorted by their first case id\n"
-          "when all are sweep ids c000001...; else taken in the order given),\n"
-          "maps, provenance (the root attributes checksum every shard).\n",
+          "records in case order, maps, the recorded frames of /sensor (once),\n"
+          "provenance (the root attributes checksum every shard).  Refuses\n"
+          "(exit 65), naming them, shards of different sweeps (options,\n"
+          "datasets, version), a missing, doubled or overlapping shard, and a\n"
+          "case id in two shards.  Archives without --shard are taken in the\n"
+          "order of their first case id (c000001...), checked for doubled ids.\n"
+          "\n"
+          "  -o, --output OUT.h5  the merged archive\n"
+          "      --virtual        do not copy: OUT.h5's datasets are HDF5 virtual\n"
+          "                       datasets over the shards, which must stay beside\n"
+          "                       it (they are named relative to OUT.h5's folder)\n"
+          "  -h, --help, --version\n"
+          "Exit status: 0 merged; 64 usage; 65 the shards are not one sweep, or\n"
+          "damaged; 66 a shard cannot be opened; 73 cannot create OUT.h5; 74\n"
+          "write error.\n",
           stdout);
     exit(cli_close_stdout());
 }
@@ -121,25 +183,30 @@ int pl_cmd_merge(int argc, char **argv)
 {
     static const struct option longopts[] = {
         {"output", required_argument, NULL, 'o'},
+        {"virtual", no_argument, NULL, 'v'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
     const char *out = NULL;
-    struct shard *sh;
+    struct pl_shard *sh;
     struct fmt_archive *ar = NULL;
     struct fmt_archive_info info;
+    struct frame_keys ks = {NULL, 0};
     char cl[4096];
     float *cells = NULL;
     size_t cap = 0, n;
     struct err e = ERR_INIT;
-    int c, rc = 0;
+    int c, rc = 0, virt = 0;
 
     opterr = 0;
-    while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
+        case 'v': virt = 1; break;
         case 'h': merge_usage();
         case 'V': return cli_version();
+        case ':': cli_usage_error("merge: option '%s' needs a value",
+                                  argv[optind - 1]);
         default: cli_usage_error("merge: unknown option '%s'", argv[optind - 1]);
         }
     }
@@ -148,21 +215,16 @@ int pl_cmd_merge(int argc, char **argv)
     if (optind >= argc)
         cli_usage_error("merge: no shard archives given");
     n = (size_t)(argc - optind);
-    sh = calloc(n, sizeof *sh);
-    if (!sh)
+    if ((sh = calloc(n, sizeof *sh)) == NULL)
         return cli_report(&e);
-    for (size_t i = 0; i < n; i++) {
-        sh[i].path = argv[optind + (int)i];
-        if (first_case(sh[i].path, sh[i].first_id, sizeof sh[i].first_id, &e)) {
-            free(sh);
-            return cli_report(&e);
-        }
-    }
-    int sweep_ids = 1;
     for (size_t i = 0; i < n; i++)
-        sweep_ids &= !sh[i].first_id[0] || is_sweep_id(sh[i].first_id);
-    if (sweep_ids)
-        qsort(sh, n, sizeof *sh, by_first_id);
+        sh[i].path = argv[optind + (int)i];
+    if (pl_merge_check(sh, n, &e) != 0) {
+        pl_merge_free(sh, n);
+        rc = cli_report(&e);
+        fprintf(stderr, "%s: merge: no archive written\n", cli_prog());
+        return rc;
+    }
     pl_signal_install();
     cli_command_line(argc, argv, cl, sizeof cl);
     memset(&info, 0, sizeof info);
@@ -174,19 +236,33 @@ int pl_cmd_merge(int argc, char **argv)
     for (size_t i = 0; paths && i < n; i++)
         paths[i] = sh[i].path;
     info.input_paths = paths;
-    if (!paths || fmt_archive_create(&ar, out, &info, &e) != 0)
-        rc = paths ? cli_report(&e) : 71;
-    for (size_t i = 0; rc == 0 && i < n; i++)
-        if (copy_shard(ar, sh[i].path, &cells, &cap, &e) != 0) {
-            fmt_archive_abort(ar);
+    if (!paths) {
+        rc = cli_report(&e);
+    } else if (virt) {
+        if ((rc = pl_merge_virtual(out, sh, n, &info, &e)) != 0) {
             rc = pl_signal_flag ? pl_signal_exit() : cli_report(&e);
             fprintf(stderr, "%s: merge: no archive written\n", cli_prog());
         }
-    if (rc == 0 && fmt_archive_commit(ar, &e) != 0)
+    } else if (fmt_archive_create(&ar, out, &info, &e) != 0) {
         rc = cli_report(&e);
+    } else if (sh[0].sweep && fmt_archive_root_attr(ar, "sweep", sh[0].sweep,
+                                                    &e) != 0) {
+        fmt_archive_abort(ar);
+        rc = cli_report(&e);
+    } else {
+        for (size_t i = 0; rc == 0 && i < n; i++)
+            if (copy_shard(ar, sh[i].path, &cells, &cap, &ks, &e) != 0) {
+                fmt_archive_abort(ar);
+                rc = pl_signal_flag ? pl_signal_exit() : cli_report(&e);
+                fprintf(stderr, "%s: merge: no archive written\n", cli_prog());
+            }
+        if (rc == 0 && fmt_archive_commit(ar, &e) != 0)
+            rc = cli_report(&e);
+    }
+    frame_keys_free(&ks);
     free(cells);
     free(paths);
-    free(sh);
+    pl_merge_free(sh, n);
     return rc;
 }
 

@@ -22,6 +22,16 @@
 #define KEY_BYTES 65536
 #define SHOW_MAX 10 /* problems named one by one; then a count */
 
+/* Open read-only with the fclose degree archive_read.c uses. */
+static hid_t open_ro(const char *path)
+{
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, fapl);
+    H5Pclose(fapl);
+    return f;
+}
+
 static int to_size(const char *s, size_t *out)
 {
     char *end;
@@ -89,7 +99,7 @@ static int read_info(struct pl_shard *s, char *buf, struct err *e)
         err_at(e, s->path, 0);
         return ERR_NOINPUT;
     }
-    hid_t f = H5Fopen(s->path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t f = open_ro(s->path);
     if (f < 0) {
         err_set(e, ERR_DATA, "not an HDF5 file, or a truncated one");
         err_at(e, s->path, 0);
@@ -182,7 +192,7 @@ static int read_ids_block(hid_t d, hid_t ft, hsize_t at, hsize_t n,
 
 static int read_ids(struct pl_shard *s, struct id_list *l, struct err *e)
 {
-    hid_t f = H5Fopen(s->path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t f = open_ro(s->path);
     if (f < 0)
         return err_set(e, ERR_DATA, "%s: cannot open it again", s->path);
     if (H5Lexists(f, "records", H5P_DEFAULT) <= 0 ||
@@ -299,8 +309,12 @@ static size_t check_parts(struct pl_shard *sh, size_t n)
     size_t bad = 0, N = sh[0].n;
     const char *why = NULL;
     for (size_t i = 1; i < n && !why; i++) {
+        char parts[160];
+        snprintf(parts, sizeof parts, "shard %zu/%zu of %zu cases against "
+                 "%zu/%zu of %zu: they overlap", sh[i].k, sh[i].n,
+                 sh[i].total, sh[0].k, N, sh[0].total);
         if (sh[i].n != N || sh[i].total != sh[0].total)
-            why = "a different number of shards or cases";
+            why = parts;
         else if (!sh[i].sweep != !sh[0].sweep ||
                  (sh[i].sweep && strcmp(sh[i].sweep, sh[0].sweep) != 0))
             why = "different sweep options";
