@@ -13,6 +13,7 @@
 
 #include "archive_int.h"
 #include "csvline.h"
+#include "vds_check.h"
 
 struct rd_col {
     hid_t dset;
@@ -407,6 +408,10 @@ int fmt_archive_open(struct fmt_archive_reader **out, const char *path,
                 "(no format=\"%s\" attribute)", AR_FORMAT);
         err_at(e, path, 0);
         return ERR_DATA;
+    }
+    if (fmt_vds_check(rd->file, path, e) != 0) {
+        reader_free(rd);
+        return ERR_NOINPUT;
     }
     hid_t records = H5Gopen2(rd->file, "records", H5P_DEFAULT);
     int rc = 0;

@@ -17,6 +17,7 @@
 
 #include "archive_int.h"
 #include "sensor_int.h"
+#include "vds_check.h"
 
 #define SA_MAX_SIDE 4096        /* as the text readers: sensor_source.c */
 #define SA_MAX_CELLS (1 << 20)
@@ -244,6 +245,8 @@ int sns_archive_open(struct sns_archive **out, const char *path,
         rc = err_set(e, ERR_DATA, "an HDF5 file but not a seatsim archive");
     if (rc != 0)
         err_at(e, path, 0);
+    if (rc == 0)
+        rc = fmt_vds_check(a->file, path, e);
     if (rc == 0)
         rc = load_sets(a, e);
     if (rc != 0) {

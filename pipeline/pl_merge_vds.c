@@ -40,6 +40,7 @@
 #include "archive_int.h"
 #include "atomic.h"
 #include "pl_signal.h"
+#include "vds_check.h"
 
 #define ABSENT ((hsize_t)-1)
 
@@ -313,51 +314,6 @@ static int copy_attrs(hid_t src, hid_t dst, const char *const *except)
     return c.bad ? -1 : 0;
 }
 
-/* A string (or array of strings) attribute, fixed or variable length, as
- * a list; NULL when absent. */
-static char **attr_strings(hid_t loc, const char *name, size_t *n)
-{
-    *n = 0;
-    if (H5Aexists(loc, name) <= 0)
-        return NULL;
-    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-    hid_t ft = H5Aget_type(a), s = H5Aget_space(a);
-    hssize_t np = H5Sget_simple_extent_npoints(s);
-    char **out = NULL;
-    if (H5Tget_class(ft) == H5T_STRING && np >= 0) {
-        int vlen = H5Tis_variable_str(ft) > 0;
-        size_t w = vlen ? sizeof(char *) : H5Tget_size(ft);
-        hid_t mt = H5Tcopy(H5T_C_S1);
-        H5Tset_size(mt, vlen ? H5T_VARIABLE : w);
-        H5Tset_cset(mt, H5Tget_cset(ft));
-        char *buf = calloc((size_t)np + 1, w);
-        out = calloc((size_t)np + 1, sizeof *out);
-        if (buf && out && H5Aread(a, mt, buf) >= 0) {
-            for (hssize_t i = 0; i < np; i++) {
-                const char *p = vlen ? ((char **)(void *)buf)[i] : buf + i * w;
-                p = p ? p : "";
-                out[i] = vlen ? strdup(p) : strndup(p, w);
-            }
-            *n = (size_t)np;
-            if (vlen)
-                H5Dvlen_reclaim(mt, s, H5P_DEFAULT, buf);
-        }
-        free(buf);
-        H5Tclose(mt);
-    }
-    H5Tclose(ft);
-    H5Sclose(s);
-    H5Aclose(a);
-    return out;
-}
-
-static void strings_free(char **v, size_t n)
-{
-    for (size_t i = 0; v && i < n; i++)
-        free(v[i]);
-    free(v);
-}
-
 /* A kind's `columns` attribute: the union over the shards. */
 static int union_columns(struct vds *v, const char *path, hid_t dst)
 {
@@ -369,7 +325,7 @@ static int union_columns(struct vds *v, const char *path, hid_t dst)
             continue;
         hid_t g = H5Gopen2(v->in[i], path, H5P_DEFAULT);
         size_t n = 0;
-        char **cols = g < 0 ? NULL : attr_strings(g, "columns", &n);
+        char **cols = g < 0 ? NULL : fmt_attr_strings(g, "columns", &n);
         for (size_t k = 0; k < n && rc == 0; k++) {
             size_t j = 0;
             while (j < n_all && strcmp(all[j], cols[k]) != 0)
@@ -384,7 +340,7 @@ static int union_columns(struct vds *v, const char *path, hid_t dst)
             if (rc == 0)
                 n_all++;
         }
-        strings_free(cols, n);
+        fmt_strings_free(cols, n);
         if (g >= 0)
             H5Gclose(g);
     }
@@ -393,7 +349,7 @@ static int union_columns(struct vds *v, const char *path, hid_t dst)
             H5Adelete(dst, "columns");
         rc = ar_attr_strv(dst, "columns", n_all, (const char *const *)all);
     }
-    strings_free(all, n_all);
+    fmt_strings_free(all, n_all);
     return rc;
 }
 
@@ -622,7 +578,7 @@ static int header_union(struct vds *v, char ***all, size_t *n_all,
             return fail(v, "/records/_headers", "cannot read it");
         map[i] = calloc(n + 1, sizeof *map[i]);
         if (map[i] == NULL) {
-            strings_free(h, n);
+            fmt_strings_free(h, n);
             return fail(v, "/records/_headers", "out of memory");
         }
         for (size_t k = 0; k < n; k++) {
@@ -632,7 +588,7 @@ static int header_union(struct vds *v, char ***all, size_t *n_all,
             if (j == *n_all) {
                 char **p = realloc(*all, (*n_all + 1) * sizeof *p);
                 if (p == NULL) {
-                    strings_free(h, n);
+                    fmt_strings_free(h, n);
                     return fail(v, "/records/_headers", "out of memory");
                 }
                 *all = p;
@@ -643,7 +599,7 @@ static int header_union(struct vds *v, char ***all, size_t *n_all,
             if (j != k)
                 v->headers_differ = 1;
         }
-        strings_free(h, n);
+        fmt_strings_free(h, n);
     }
     return *n_all > 65535 ? fail(v, "/records/_headers", "too many") : 0;
 }
@@ -893,7 +849,7 @@ static int build(struct vds *v, unsigned **map)
         else
             rc = copy_dataset(v, o, first);
     }
-    strings_free(all, n_all);
+    fmt_strings_free(all, n_all);
     return rc;
 }
 
@@ -952,7 +908,7 @@ int pl_merge_virtual(const char *out, const struct pl_shard *sh, size_t n,
     for (size_t i = 0; map && i < n; i++)
         free(map[i]);
     free(map);
-    strings_free(v.rel, n);
+    fmt_strings_free(v.rel, n);
     free(v.in);
     free(tmp);
     return rc;
