@@ -23,7 +23,7 @@ FUZZ_SECONDS ?= 60
 # Debian/Ubuntu packages the build, the tests and the figures need.
 DEB_PKGS = build-essential pkg-config libcsv-dev libhdf5-dev hdf5-tools \
            zlib1g-dev libgsl-dev libncurses-dev gnuplot-nox tmux valgrind \
-           python3-h5py
+           python3-h5py parallel
 # make fuzz also needs clang and its libFuzzer runtime.
 FUZZ_PKGS = clang libclang-rt-14-dev
 
