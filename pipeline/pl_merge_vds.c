@@ -375,7 +375,8 @@ static long first_holder(const struct vds *v, const struct vobj *o)
  * as long as the longest of any shard. */
 static hid_t merged_type(struct vds *v, const struct vobj *o, hid_t first)
 {
-    hid_t t = H5Dget_type(first);
+    hid_t ft = H5Dget_type(first), t = H5Tcopy(ft); /* a type we may resize */
+    H5Tclose(ft);
     if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) > 0)
         return t;
     size_t w = H5Tget_size(t);
@@ -391,7 +392,10 @@ static hid_t merged_type(struct vds *v, const struct vobj *o, hid_t first)
         if (d >= 0)
             H5Dclose(d);
     }
-    H5Tset_size(t, w);
+    if (H5Tset_size(t, w) < 0) {
+        H5Tclose(t);
+        return -1;
+    }
     return t;
 }
 
@@ -436,6 +440,10 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
                                           : group_rows(v, o->parent, i);
     }
     hid_t t = merged_type(v, o, src);
+    if (t < 0) {
+        H5Dclose(src);
+        return fail(v, o->path, "cannot make its type");
+    }
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     hid_t sdcpl = H5Dget_create_plist(src);
     H5T_class_t cls = H5Tget_class(t);

@@ -4,12 +4,13 @@
 # shards are named relative to it), and a missing shard is exit 66, not
 # fill values.  The second sweep has a failing case in one shard only, so
 # the shards' headers differ (an `error` kind in one of them) and _order
-# is renumbered.
+# is renumbered.  In the first sweep shard 1 holds body `paper` only and
+# shard 3 `male-p95` only: their string columns have different widths.
 . "$CASE_DIR/lib.inc"
 need seat-pipeline seat-convert h5dump
 # maps with their shapes' maximum left out (a virtual dataset has a fixed one)
 vmaps() { maps "$1" | grep -v 'DATASPACE'; }
-S='--posture normal,erected --recline 90:180:10 --tilt 0.3,0.5'
+S='--body paper,male-p95 --posture normal,erected --recline 90:180:10'
 seat-pipeline $S -o whole.h5 || fail "whole run exited $?"
 for k in 1 2 3; do seat-pipeline $S --shard $k/3 -o s$k.h5 || fail "shard $k"; done
 seat-pipeline merge -o copied.h5 s1.h5 s2.h5 s3.h5 || fail "merge exited $?"
