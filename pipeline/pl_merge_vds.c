@@ -355,10 +355,19 @@ static int union_columns(struct vds *v, const char *path, hid_t dst)
 
 /* --- datasets ------------------------------------------------------------ */
 
+/* Shards that do not fit together: ERR_DATA. */
 static int fail(struct vds *v, const char *path, const char *what)
 {
     if (v->e->code == ERR_OK)
         err_set(v->e, ERR_DATA, "merge --virtual: %.300s: %s", path, what);
+    return -1;
+}
+
+/* Reading a shard or writing the merge failed: ERR_IO. */
+static int fail_io(struct vds *v, const char *path, const char *what)
+{
+    if (v->e->code == ERR_OK)
+        err_set(v->e, ERR_IO, "merge --virtual: %.300s: %s", path, what);
     return -1;
 }
 
@@ -429,7 +438,7 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
     if (rank < 1 || rank > 8) {
         if (src >= 0)
             H5Dclose(src);
-        return fail(v, o->path, "cannot read it in the first shard");
+        return fail_io(v, o->path, "cannot read it in the first shard");
     }
     int only_first = is_sensor(o->path);
     hsize_t total = 0, *off = calloc(v->n, sizeof *off);
@@ -442,7 +451,7 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
     hid_t t = merged_type(v, o, src);
     if (t < 0) {
         H5Dclose(src);
-        return fail(v, o->path, "cannot make its type");
+        return fail_io(v, o->path, "cannot make its type");
     }
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     hid_t sdcpl = H5Dget_create_plist(src);
@@ -461,7 +470,7 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
     /* fixed size: HDF5 1.10 takes an unlimited one only with unlimited
      * mappings (h5dump shows the maximum as the size) */
     hid_t vs = H5Screate_simple(rank, vdims, vmax);
-    int rc = off ? 0 : fail(v, o->path, "out of memory");
+    int rc = off ? 0 : (err_set(v->e, ERR_NOMEM, "out of memory"), -1);
     for (size_t i = 0; rc == 0 && i < v->n; i++) {
         if (o->rows[i] == ABSENT || o->rows[i] == 0 ||
             (only_first && (long)i != first))
@@ -482,14 +491,14 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
         if (H5Sselect_hyperslab(vs, H5S_SELECT_SET, start, NULL, count,
                                 NULL) < 0 ||
             H5Pset_virtual(dcpl, vs, v->rel[i], o->path, src_space) < 0)
-            rc = fail(v, o->path, "cannot map it (H5Pset_virtual)");
+            rc = fail_io(v, o->path, "cannot map it (H5Pset_virtual)");
         H5Sclose(src_space);
     }
     H5Sselect_all(vs);
     hid_t out = rc ? -1 : H5Dcreate2(v->out, o->path, t, vs, H5P_DEFAULT,
                                      dcpl, H5P_DEFAULT);
     if (rc == 0 && (out < 0 || copy_attrs(src, out, NULL) != 0))
-        rc = fail(v, o->path, "cannot create it");
+        rc = fail_io(v, o->path, "cannot create it");
     if (out >= 0)
         H5Dclose(out);
     H5Sclose(vs);
@@ -517,7 +526,7 @@ static int copy_dataset(struct vds *v, const struct vobj *o, long first)
         if (d >= 0)
             H5Dclose(d);
     }
-    return rc ? fail(v, o->path, "cannot copy it") : 0;
+    return rc ? fail_io(v, o->path, "cannot copy it") : 0;
 }
 
 static int make_group(struct vds *v, const struct vobj *o, long first)
@@ -531,7 +540,7 @@ static int make_group(struct vds *v, const struct vobj *o, long first)
         H5Gclose(s);
     if (g >= 0)
         H5Gclose(g);
-    return rc ? fail(v, o->path, "cannot create the group") : 0;
+    return rc ? fail_io(v, o->path, "cannot create the group") : 0;
 }
 
 /* --- /records/_headers and _order ---------------------------------------- */
@@ -583,11 +592,11 @@ static int header_union(struct vds *v, char ***all, size_t *n_all,
         size_t n = 0;
         char **h = dataset_strings(v->in[i], "/records/_headers", &n);
         if (h == NULL)
-            return fail(v, "/records/_headers", "cannot read it");
+            return fail_io(v, "/records/_headers", "cannot read it");
         map[i] = calloc(n + 1, sizeof *map[i]);
         if (map[i] == NULL) {
             fmt_strings_free(h, n);
-            return fail(v, "/records/_headers", "out of memory");
+            return err_set(v->e, ERR_NOMEM, "out of memory"), -1;
         }
         for (size_t k = 0; k < n; k++) {
             size_t j = 0;
@@ -597,7 +606,7 @@ static int header_union(struct vds *v, char ***all, size_t *n_all,
                 char **p = realloc(*all, (*n_all + 1) * sizeof *p);
                 if (p == NULL) {
                     fmt_strings_free(h, n);
-                    return fail(v, "/records/_headers", "out of memory");
+                    return err_set(v->e, ERR_NOMEM, "out of memory"), -1;
                 }
                 *all = p;
                 p[(*n_all)++] = h[k];
@@ -632,7 +641,7 @@ static int write_headers(struct vds *v, char **all, size_t n_all)
     H5Sclose(s);
     H5Tclose(t);
     free(buf);
-    return rc ? fail(v, "/records/_headers", "cannot write it") : 0;
+    return rc ? fail_io(v, "/records/_headers", "cannot write it") : 0;
 }
 
 /* _order with each shard's header numbers renumbered into the union. */
@@ -688,7 +697,7 @@ static int write_order(struct vds *v, unsigned **map)
     free(buf);
     if (d >= 0)
         H5Dclose(d);
-    return rc ? fail(v, "/records/_order", "cannot write it") : 0;
+    return rc ? fail_io(v, "/records/_order", "cannot write it") : 0;
 }
 
 /* --- dimension scales ---------------------------------------------------- */
@@ -746,7 +755,7 @@ static int attach_scales(struct vds *v)
             if (dst >= 0)
                 H5Dclose(dst);
             if (bad)
-                return fail(v, o->path, "cannot set its dimension scales");
+                return fail_io(v, o->path, "cannot set its dimension scales");
         }
     return 0;
 }
@@ -807,7 +816,7 @@ static int root_attrs(struct vds *v, const struct fmt_archive_info *info)
     }
     free(paths);
     free(crc);
-    return rc || !paths ? fail(v, "/", "cannot write the root attributes") : 0;
+    return rc || !paths ? fail_io(v, "/", "cannot write the root attributes") : 0;
 }
 
 /* --- the merge ----------------------------------------------------------- */
@@ -835,7 +844,7 @@ static int build(struct vds *v, unsigned **map)
     int rc = 0;
     for (size_t i = 0; i < v->n && rc == 0; i++)
         if (walk(v, i, v->in[i], "") != 0)
-            rc = fail(v, v->sh[i].path, "cannot read its objects");
+            rc = fail_io(v, v->sh[i].path, "cannot read its objects");
     if (rc == 0)
         rc = same_sensor(v);
     if (rc == 0)
