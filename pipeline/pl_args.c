@@ -15,7 +15,7 @@ const char pl_usage_run[] =
     "usage: seat-pipeline [run] [CASE OPTIONS | -i CASES] -o FILE.h5 [OPTIONS]\n"
     "       seat-pipeline paper [--datasets DIR] [--sensor-root DIR] -o FILE.h5\n"
     "                           [--figures DIR]\n"
-    "       seat-pipeline merge -o OUT.h5 SHARD.h5...\n"
+    "       seat-pipeline merge [--virtual] -o OUT.h5 SHARD.h5...\n"
     "       seat-pipeline ingest [-i STREAM] -o FILE.h5 [--grid-mm MM | --no-maps]\n"
     "Run every case through segment, forces, contact (and compare with\n"
     "--sensor) in one process and write one HDF5 archive.\n"

@@ -25,6 +25,28 @@ seat-convert -i copied.h5 > c.all; seat-convert -i virtual.h5 > v.all
 cmp c.all v.all || fail "copied and virtual streams differ"
 h5dump -p -d /maps/pressure virtual.h5 | grep -q 'VIRTUAL' || fail "/maps/pressure is not virtual"
 [ $(wc -c < virtual.h5) -lt $(($(wc -c < copied.h5) / 3)) ] || fail "the virtual merge is not small"
+# h5py reads the virtual datasets as the copied ones, every column and map
+py=
+for p in python3 /usr/bin/python3; do
+    command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py, numpy' 2>/dev/null && { py=$p; break; }
+done
+if [ -n "$py" ]; then
+    "$py" - <<'PY' || fail "h5py: the virtual merge differs from the copied one"
+import h5py, numpy
+c, v = h5py.File("copied.h5", "r"), h5py.File("virtual.h5", "r")
+names = []
+c.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+assert len(names) > 20, names
+for n in names:
+    a, b = c[n][...], v[n][...]
+    if a.dtype.kind == "f":
+        assert numpy.array_equal(a, b, equal_nan=True), n
+    elif a.dtype.kind == "S":
+        assert [x.rstrip(b"\0") for x in a] == [x.rstrip(b"\0") for x in b], n
+    else:
+        assert (a == b).all(), n
+PY
+fi
 # the folder moves: still the same
 mkdir -p moved/deep && cp virtual.h5 s1.h5 s2.h5 s3.h5 moved/deep/
 (cd / && seat-convert -i "$OLDPWD/moved/deep/virtual.h5") | grep -v '^##' > m.rec
