@@ -305,6 +305,13 @@ static herr_t copy_one(hid_t src, const char *name, const H5A_info_t *info,
     return ok ? 0 : -1;
 }
 
+/* A dimension scale's own attributes are made again by H5DSset_scale. */
+static const char *const *scale_attrs(hid_t dset)
+{
+    static const char *const names[] = {"CLASS", "NAME", NULL};
+    return H5DSis_scale(dset) > 0 ? names : NULL;
+}
+
 static int copy_attrs(hid_t src, hid_t dst, const char *const *except)
 {
     struct attr_copy c = {dst, except, 0};
@@ -497,7 +504,7 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
     H5Sselect_all(vs);
     hid_t out = rc ? -1 : H5Dcreate2(v->out, o->path, t, vs, H5P_DEFAULT,
                                      dcpl, H5P_DEFAULT);
-    if (rc == 0 && (out < 0 || copy_attrs(src, out, NULL) != 0))
+    if (rc == 0 && (out < 0 || copy_attrs(src, out, scale_attrs(src)) != 0))
         rc = fail_io(v, o->path, "cannot create it");
     if (out >= 0)
         H5Dclose(out);
@@ -520,7 +527,7 @@ static int copy_dataset(struct vds *v, const struct vobj *o, long first)
     if (rc == 0) {
         hid_t s = H5Dopen2(v->in[first], o->path, H5P_DEFAULT);
         hid_t d = H5Dopen2(v->out, o->path, H5P_DEFAULT);
-        rc = s < 0 || d < 0 || copy_attrs(s, d, NULL) != 0;
+        rc = s < 0 || d < 0 || copy_attrs(s, d, scale_attrs(s)) != 0;
         if (s >= 0)
             H5Dclose(s);
         if (d >= 0)
