@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "units.h"
+
 const char *pl_stage_name(enum pl_stage s)
 {
     static const char *const names[PL_N_STAGES] = {"segment", "forces",
@@ -51,4 +53,21 @@ void pl_case_run(const struct pl_model *m, struct pl_result *r)
         return;
     }
     r->n_done = 4;
+}
+
+double pl_result_peak_kPa(const struct pl_result *r)
+{
+    double p = 0;
+    for (size_t i = 0; i < r->n_el; i++)
+        if (r->el[i].p0_Pa > p)
+            p = r->el[i].p0_Pa;
+    return p / UNIT_PA_PER_KPA;
+}
+
+double pl_result_area_cm2(const struct pl_result *r)
+{
+    double a = 0;
+    for (size_t i = 0; i < r->n_el; i++)
+        a += UNIT_PI * r->el[i].a_m * r->el[i].b_m;
+    return a * 1e4; /* m^2 to cm^2 */
 }

@@ -50,4 +50,10 @@ struct pl_result {
  * Never fails as a function: a failing stage is recorded in r. */
 void pl_case_run(const struct pl_model *m, struct pl_result *r);
 
+/* The largest p0 of r's ellipses, kPa (0 when none touches). */
+double pl_result_peak_kPa(const struct pl_result *r);
+
+/* The summed area pi a b of r's ellipses, both sides, cm^2. */
+double pl_result_area_cm2(const struct pl_result *r);
+
 #endif

@@ -122,23 +122,6 @@ static int mkdir_parent(const char *path, struct err *e)
     return 0;
 }
 
-static double peak_kPa(const struct pl_result *r)
-{
-    double p = 0;
-    for (size_t i = 0; i < r->n_el; i++)
-        if (r->el[i].p0_Pa > p)
-            p = r->el[i].p0_Pa;
-    return p / UNIT_PA_PER_KPA;
-}
-
-static double area_cm2(const struct pl_result *r)
-{
-    double a = 0;
-    for (size_t i = 0; i < r->n_el; i++)
-        a += UNIT_PI * r->el[i].a_m * r->el[i].b_m;
-    return a * 1e4; /* m2 to cm2 */
-}
-
 static double load_N(const struct pl_result *r)
 {
     double f = 0;
@@ -165,8 +148,9 @@ static void summary(const struct kept *k, const struct map_grid *g)
         if (r->failed)
             printf("%s: %s\n", pl_stage_name(r->failed_stage), r->err.msg);
         else
-            printf("%9.1f %9.2f %9.1f %9.1f\n", load_N(r), peak_kPa(r),
-                   area_cm2(r), r->map_Pa ? map_total_N(g, r->map_Pa) : NAN);
+            printf("%9.1f %9.2f %9.1f %9.1f\n", load_N(r),
+                   pl_result_peak_kPa(r), pl_result_area_cm2(r),
+                   r->map_Pa ? map_total_N(g, r->map_Pa) : NAN);
     }
     printf("(contacts: segments in contact, 5 lumbar 6 thoracic-2 "
            "7 thoracic-1 8 cervical)\n\n");
@@ -238,8 +222,8 @@ static int figures(const struct pl_opts *o, const struct kept *k,
         for (size_t i = 0; i < N_SWEEP; i++) {
             const struct pl_result *r = &k->r[N_FIG + j * N_SWEEP + i];
             s.recline_deg[i] = r->c.recline_deg;
-            s.peak_kPa[j][i] = r->failed ? NAN : peak_kPa(r);
-            s.area_cm2[j][i] = r->failed ? NAN : area_cm2(r);
+            s.peak_kPa[j][i] = r->failed ? NAN : pl_result_peak_kPa(r);
+            s.area_cm2[j][i] = r->failed ? NAN : pl_result_area_cm2(r);
             for (int q = 0; q < SEAT_N_SEG; q++)
                 s.load_N[j][q][i] =
                     r->n_done < 2 ? NAN

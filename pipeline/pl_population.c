@@ -39,23 +39,6 @@ void pl_pop_free(struct pl_pop *p)
     p->n = p->cap = 0;
 }
 
-static double peak_kPa(const struct pl_result *r)
-{
-    double p = 0;
-    for (size_t i = 0; i < r->n_el; i++)
-        if (r->el[i].p0_Pa > p)
-            p = r->el[i].p0_Pa;
-    return p / UNIT_PA_PER_KPA;
-}
-
-static double area_cm2(const struct pl_result *r)
-{
-    double a = 0;
-    for (size_t i = 0; i < r->n_el; i++)
-        a += UNIT_PI * r->el[i].a_m * r->el[i].b_m;
-    return a * 1e4; /* m^2 to cm^2 */
-}
-
 static double share(const struct pl_result *r)
 {
     double f = 0;
@@ -107,8 +90,8 @@ int pl_pop_on_case(void *ctx, const struct pl_result *r, struct err *e)
     c->recline_deg = (float)r->c.recline_deg;
     int ok = !r->failed;
     p->n_failed += !ok;
-    c->peak_kPa = ok ? (float)peak_kPa(r) : NAN;
-    c->area_cm2 = ok ? (float)area_cm2(r) : NAN;
+    c->peak_kPa = ok ? (float)pl_result_peak_kPa(r) : NAN;
+    c->area_cm2 = ok ? (float)pl_result_area_cm2(r) : NAN;
     c->share = ok ? (float)share(r) : NAN;
     return 0;
 }
