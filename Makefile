@@ -85,7 +85,14 @@ $(B)/config.mk: Makefile
 	  echo "CURSES_LIBS := $$(pkg-config --libs ncursesw)"; } > $@.tmp
 	$(Q)mv $@.tmp $@
 
+# On Debian every package of DEB_PKGS must be installed (dpkg-query);
+# elsewhere the libraries and tools are looked for directly.
 deps-check:
+	@if command -v dpkg-query >/dev/null 2>&1; then \
+	  for p in $(DEB_PKGS); do \
+	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || { echo "missing: Debian package $$p" >&2; exit 1; }; \
+	  done; \
+	fi
 	@pkg-config --exists gsl hdf5 zlib ncursesw || { echo "missing: a pkg-config module of gsl hdf5 zlib ncursesw" >&2; exit 1; }
 	@printf '#include <csv.h>\nint main(void){return 0;}\n' | $(CC) -x c - -o /dev/null -lcsv 2>/dev/null || { echo "missing: libcsv (csv.h, -lcsv)" >&2; exit 1; }
 	@for t in h5dump gnuplot tmux help2man; do command -v $$t >/dev/null || { echo "missing: $$t" >&2; exit 1; }; done
