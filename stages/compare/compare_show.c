@@ -71,11 +71,10 @@ static int make_raster(const struct cmp_frame *f, struct raster *r)
         r->ny = (f->nv + k - 1) / k;
     } else { /* footprints: a char twice as tall as wide */
         r->nx = SHOW_MAX_W / 2;
-        r->ny = (size_t)ceil((double)r->nx * (v1 - v0) / (u1 - u0) / 2);
-        if (r->ny < 1)
-            r->ny = 1;
-        if (r->ny > SHOW_MAX_H)
-            r->ny = SHOW_MAX_H;
+        /* the aspect is clamped before the cast: extents near DBL_MAX
+         * give inf or nan */
+        double ny = ceil((double)r->nx * ((v1 - v0) / (u1 - u0)) / 2);
+        r->ny = !(ny >= 1) ? 1 : ny > SHOW_MAX_H ? SHOW_MAX_H : (size_t)ny;
     }
     r->u0 = u0;
     r->v0 = v0;
@@ -92,14 +91,21 @@ static int make_raster(const struct cmp_frame *f, struct raster *r)
     return 0;
 }
 
+/* The shade of x on a map whose peak is peak (the map's largest value, so
+ * x <= peak).  The fraction x / peak is formed first and clamped to (0, 1]
+ * before it is scaled: 7.999 * x overflows to inf for x near DBL_MAX, and
+ * inf / inf is nan; neither may reach the cast to an index. */
 static char shade(double x, double peak)
 {
     if (isnan(x))
         return ' ';
     if (!(x > 0) || !(peak > 0))
         return '.';
-    int k = (int)(7.999 * x / peak);
-    return shades[k > 7 ? 7 : k];
+    double frac = x / peak;
+    if (!(frac < 1)) /* 1, above (x > peak), or nan (inf / inf) */
+        frac = 1;
+    int k = (int)(frac * 7.999); /* 0 .. 7 */
+    return shades[k];
 }
 
 /* Char range [*a, *b] whose centres lie in [lo, hi); empty: *a > *b. */

@@ -1,0 +1,22 @@
+# Issue 18 item 4: seat-compare --show with a frame holding 1e308, -1e308,
+# a constant and an all-zero frame: no crash, and the measured map's shades
+# follow from the definition (compare_show.c, see frames/extreme-values.t).
+seat-segment | seat-forces | seat-contact > stream.csv || exit 1
+fail=0
+show() { # FILE EXPECTED-MEASURED-ROWS...
+    f=$1; shift
+    seat-compare --sensor "$f" --pitch 0.01 --show stream.csv >out 2>err; st=$?
+    [ $st -eq 0 ] || { echo "$f: exit $st"; cat err; fail=1; return; }
+    got=$(sed -n '4,5p' err | awk '{print $2}')
+    want=$(printf '|%s|\n' "$@")
+    [ "$got" = "$want" ] || { echo "$f: measured map"; cat err; echo "want"; echo "$want"; fail=1; }
+}
+printf '1,2\n3,1e308\n' > huge.csv
+show huge.csv '::' ':@'
+printf '1,2\n3,-1e308\n' > negative.csv
+show negative.csv '=#' '@.'
+printf '5,5\n5,5\n' > constant.csv
+show constant.csv '@@' '@@'
+printf '0,0\n0,0\n' > zero.csv
+show zero.csv '..' '..'
+exit $fail
