@@ -35,7 +35,8 @@ const char pl_usage_run[] =
     "                         name and renamed when complete\n"
     "      --datasets DIR     datasets folder (default $SEAT_DATASETS or the\n"
     "                         build tree's)\n"
-    "      --grid-mm MM       map cell size, mm (default 5)\n"
+    "      --grid-mm MM       map cell size, mm, " PL_STR(PL_CELL_MM_MIN) " to "
+    PL_STR(PL_CELL_MM_MAX) " (default 5)\n"
     "      --no-maps          records only, no /maps\n"
     "      --sensor FILE      compare every case with the frame of FILE that has\n"
     "                         the largest total reading (a `metric` record per\n"
@@ -130,7 +131,8 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         case 'o': o->out_path = optarg; break;
         case OPT_DATASETS: o->datasets = optarg; break;
         case OPT_GRID:
-            o->cell_mm = cli_opt_double(optarg, "--grid-mm", 0.1, 100);
+            o->cell_mm = cli_opt_double(optarg, "--grid-mm", PL_CELL_MM_MIN,
+                                        PL_CELL_MM_MAX);
             break;
         case OPT_NO_MAPS: o->no_maps = 1; break;
         case OPT_SENSOR: o->sensor = optarg; break;

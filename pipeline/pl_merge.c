@@ -15,6 +15,7 @@
 #include "cli.h"
 #include "pl_cmd.h"
 #include "pl_ingest.h"
+#include "pl_opts.h"
 #include "pl_setup.h"
 #include "pl_signal.h"
 
@@ -227,7 +228,7 @@ int pl_cmd_ingest(int argc, char **argv)
         switch (c) {
         case 'i': in_path = optarg; break;
         case 'o': out = optarg; break;
-        case 'g': cell_mm = cli_opt_double(optarg, "--grid-mm", 0.1, 100); break;
+        case 'g': cell_mm = cli_opt_double(optarg, "--grid-mm", PL_CELL_MM_MIN, PL_CELL_MM_MAX); break;
         case 'N': no_maps = 1; break;
         case 'd': datasets = optarg; break;
         case 'h': ingest_usage();

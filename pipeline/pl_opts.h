@@ -8,6 +8,13 @@
 #include "pl_sweep.h"
 
 #define PL_DEFAULT_CELL_MM 5.0
+/* --grid-mm's range, checked and documented from these two (as text with
+ * PL_STR): below 0.2 mm a 440 x 500 mm seat would pass the map's
+ * 16777216-cell limit, which refused 0.1 after the option accepted it. */
+#define PL_CELL_MM_MIN 0.2
+#define PL_CELL_MM_MAX 100
+#define PL_STR_(x) #x
+#define PL_STR(x) PL_STR_(x)
 
 struct pl_opts {
     const char *in_path;     /* -i: a case file; NULL: the case options */

@@ -126,9 +126,21 @@ static int start_curses(struct err *e)
             return err_set(e, ERR_USAGE, "no terminal (use --dump)");
         in = out = tty;
     }
-    if (!newterm(NULL, out, in))
+    const char *term = getenv("TERM") ? getenv("TERM") : "";
+    SCREEN *scr = newterm(NULL, out, in);
+    if (!scr)
         return err_set(e, ERR_USAGE, "cannot start curses on terminal '%s'",
-                       getenv("TERM") ? getenv("TERM") : "");
+                       term);
+    /* a terminal without cursor addressing (TERM=dumb) would get the
+     * screen as one long line */
+    char *cup = tigetstr("cup");
+    if (cup == NULL || cup == (char *)-1) {
+        endwin();
+        delscreen(scr);
+        return err_set(e, ERR_USAGE, "terminal '%s' cannot move the cursor "
+                       "(no 'cup' in its terminfo): set TERM to your "
+                       "terminal's type, or use --dump", term);
+    }
     curses_active = 1;
     atexit(restore_terminal);
     cbreak();

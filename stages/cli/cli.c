@@ -1,5 +1,6 @@
 /* cli.c - glue for programs' main(): messages, options, exit statuses. */
 #include "cli.h"
+#include "numtext.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -41,11 +42,13 @@ void cli_usage_error(const char *fmt, ...)
 
 double cli_opt_double(const char *arg, const char *opt, double lo, double hi)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(arg, &end);
-    if (end == arg || *end != '\0' || !isfinite(v) || errno == ERANGE)
+    double v;
+    enum num_status st = num_parse(arg, &v);
+    if (st == NUM_SYNTAX)
         cli_usage_error("%s: '%s' is not a number", opt, arg);
+    if (st != NUM_OK)
+        cli_usage_error("%s: '%s' %s; the range is [%g, %g]", opt, arg,
+                        num_status_text(st), lo, hi);
     if (!(v >= lo && v <= hi))
         cli_usage_error("%s: %s is outside [%g, %g]", opt, arg, lo, hi);
     return v;

@@ -4,11 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "numtext.h"
 #include "segment.h"
-
-/* Cases in an inclusive range lo:hi:step; the tolerance keeps 90:180:5
- * from losing its last value to rounding. */
-#define SEG_RANGE_EPS 1e-9
 
 static size_t n_reclines(const struct seg_caseset *s)
 {
@@ -17,10 +14,11 @@ static size_t n_reclines(const struct seg_caseset *s)
     if (!(s->recline_step_deg > 0) ||
         !(s->recline_hi_deg > s->recline_lo_deg))
         return isfinite(s->recline_lo_deg) ? 1 : 0;
-    return (size_t)floor((s->recline_hi_deg - s->recline_lo_deg) /
-                             s->recline_step_deg +
-                         SEG_RANGE_EPS) +
-           1;
+    size_t n;
+    if (num_range_count(s->recline_lo_deg, s->recline_hi_deg,
+                        s->recline_step_deg, SEG_RANGE_MAX, &n) != 0)
+        return 0; /* seg_caseset_parse refuses such a range */
+    return n;
 }
 
 size_t seg_caseset_count(const struct seg_caseset *s)
@@ -53,7 +51,11 @@ void seg_caseset_get(const struct seg_caseset *s, size_t i,
     snprintf(c.seat, sizeof c.seat, "%s", s->seats[is]);
     c.recline_deg = s->n_reclines > 0
                         ? s->reclines[ir]
-                        : s->recline_lo_deg + (double)ir * s->recline_step_deg;
+                        : nr == 1 ? s->recline_lo_deg
+                                  : num_range_value(s->recline_lo_deg,
+                                                    s->recline_hi_deg,
+                                                    s->recline_step_deg, nr,
+                                                    ir);
     c.stature_m = b->stature_m;
     c.mass_kg = b->mass_kg;
     c.waist_m = b->waist_m;

@@ -1,12 +1,11 @@
 /* seg_caseset_parse.c - set one list of a sweep from an option's text:
  * "normal,erected", "90:180:5" (start:stop:step, inclusive), "0,0.3",
  * body and seat names (segment.h). */
-#include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "numtext.h"
 #include "segment.h"
 
 #define SEG_TOKEN_LEN 256
@@ -32,43 +31,76 @@ static int split(const char *value, char buf[][SEG_TOKEN_LEN], int max)
 
 static int number(const char *s, double *out)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
-        return -1;
-    *out = v;
-    return 0;
+    return num_parse(s, out) == NUM_OK ? 0 : -1;
 }
 
-/* "lo:hi:step" into three numbers; 1 if it is a range, 0 if not, -1 bad. */
-static int range(const char *s, double r[3])
+/* "--OPT: 'TEXT' is not a number" or the overflow/underflow message. */
+static int bad_number(struct err *e, const char *opt, const char *text)
+{
+    double v;
+    return err_set(e, ERR_USAGE, "--%s: '%s' %s", opt, text,
+                   num_status_text(num_parse(text, &v)));
+}
+
+/* "start:stop:step" into three numbers and its count of values; 1 if it
+ * is a range, 0 if not, -1 bad (with the message in e).  A range runs
+ * upward with a positive step (a descending range or a step of 0 or below
+ * is refused) and has at most SEG_RANGE_MAX values. */
+static int range(const char *opt, const char *s, double r[3], size_t *n,
+                 struct err *e)
 {
     if (strchr(s, ':') == NULL)
         return 0;
     char a[SEG_TOKEN_LEN], *p[3];
-    snprintf(a, sizeof a, "%s", s);
-    p[0] = a;
-    for (int i = 1; i < 3; i++) {
-        char *c = strchr(p[i - 1], ':');
-        if (c == NULL)
-            return -1;
-        *c = '\0';
-        p[i] = c + 1;
+    if (strlen(s) >= sizeof a) {
+        err_set(e, ERR_USAGE, "--%s: range too long", opt);
+        return -1;
     }
-    if (strchr(p[2], ':') != NULL)
+    snprintf(a, sizeof a, "%s", s);
+    char *c1 = strchr(a, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    if (c2 == NULL || strchr(c2 + 1, ':') != NULL) {
+        err_set(e, ERR_USAGE, "--%s: '%s' is not START:STOP:STEP", opt, s);
         return -1;
+    }
+    *c1 = *c2 = '\0';
+    p[0] = a;
+    p[1] = c1 + 1;
+    p[2] = c2 + 1;
     for (int i = 0; i < 3; i++)
-        if (number(p[i], &r[i]) != 0)
+        if (number(p[i], &r[i]) != 0) {
+            bad_number(e, opt, p[i]);
             return -1;
-    if (!(r[2] > 0) || r[1] < r[0])
+        }
+    if (!(r[2] > 0)) {
+        err_set(e, ERR_USAGE, "--%s: '%s': STEP must be above 0", opt, s);
         return -1;
+    }
+    if (r[1] < r[0]) {
+        err_set(e, ERR_USAGE, "--%s: '%s': STOP is below START (a range "
+                "runs upward)", opt, s);
+        return -1;
+    }
+    if (num_range_count(r[0], r[1], r[2], SEG_RANGE_MAX, n) != 0) {
+        err_set(e, ERR_USAGE, "--%s: '%s' gives more than %d values", opt, s,
+                SEG_RANGE_MAX);
+        return -1;
+    }
     return 1;
+}
+
+/* "--OPT: X is outside [LO, HI]" with X as given or in enough digits. */
+static int outside(struct err *e, const char *opt, double v, double lo,
+                   double hi)
+{
+    char text[32];
+    return err_set(e, ERR_USAGE, "--%s: %s is outside [%g, %g]", opt,
+                   num_format(v, text, sizeof text), lo, hi);
 }
 
 /* A list of numbers in [lo, hi], each token a number or a range. */
 static int numbers(const char *opt, const char *value, double lo, double hi,
-                   double out[SEG_MAX_LIST], size_t *n_out, struct err *e)
+                   double out[SEG_MAX_LIST], size_t *n_out,
+                   struct err *e)
 {
     char tok[SEG_MAX_LIST][SEG_TOKEN_LEN];
     int nt = split(value, tok, SEG_MAX_LIST);
@@ -78,22 +110,20 @@ static int numbers(const char *opt, const char *value, double lo, double hi,
                        "values", opt, value, SEG_MAX_LIST);
     for (int i = 0; i < nt; i++) {
         double r[3];
-        int isr = range(tok[i], r);
+        size_t nr = 1;
+        int isr = range(opt, tok[i], r, &nr, e);
         if (isr < 0)
-            return err_set(e, ERR_USAGE,
-                           "--%s: '%s' is not START:STOP:STEP with STEP > 0 "
-                           "and STOP >= START", opt, tok[i]);
+            return e->code;
         if (isr == 0) {
             if (number(tok[i], &r[0]) != 0)
-                return err_set(e, ERR_USAGE, "--%s: '%s' is not a number",
-                               opt, tok[i]);
+                return bad_number(e, opt, tok[i]);
             r[1] = r[0];
             r[2] = 1;
         }
-        for (double v = r[0]; v <= r[1] + 1e-9 * r[2]; v += r[2]) {
+        for (size_t k = 0; k < nr; k++) {
+            double v = num_range_value(r[0], r[1], r[2], nr, k);
             if (!(v >= lo && v <= hi))
-                return err_set(e, ERR_USAGE, "--%s: %g is outside [%g, %g]",
-                               opt, v, lo, hi);
+                return outside(e, opt, v, lo, hi);
             if (n == SEG_MAX_LIST)
                 return err_set(e, ERR_USAGE, "--%s: more than %d values",
                                opt, SEG_MAX_LIST);
@@ -108,21 +138,25 @@ static int parse_recline(struct seg_caseset *s, const char *value,
                          struct err *e)
 {
     double r[3];
-    int isr = range(value, r);
-    if (isr < 0)
-        return err_set(e, ERR_USAGE,
-                       "--recline: '%s' is not START:STOP:STEP with STEP > 0 "
-                       "and STOP >= START", value);
-    if (isr == 1 && strchr(value, ',') == NULL) {
-        if (!(r[0] >= SEG_RECLINE_MIN_DEG && r[1] <= SEG_RECLINE_MAX_DEG))
-            return err_set(e, ERR_USAGE,
-                           "--recline: %s is outside [%g, %g] deg", value,
-                           SEG_RECLINE_MIN_DEG, SEG_RECLINE_MAX_DEG);
-        s->recline_lo_deg = r[0];
-        s->recline_hi_deg = r[1];
-        s->recline_step_deg = r[2];
-        s->n_reclines = 0;
-        return 0;
+    size_t nr;
+    if (strchr(value, ',') == NULL) {
+        int isr = range("recline", value, r, &nr, e);
+        if (isr < 0)
+            return e->code;
+        if (isr == 1) {
+            if (!(r[0] >= SEG_RECLINE_MIN_DEG))
+                return outside(e, "recline", r[0], SEG_RECLINE_MIN_DEG,
+                               SEG_RECLINE_MAX_DEG);
+            double last = num_range_value(r[0], r[1], r[2], nr, nr - 1);
+            if (!(last <= SEG_RECLINE_MAX_DEG))
+                return outside(e, "recline", last, SEG_RECLINE_MIN_DEG,
+                               SEG_RECLINE_MAX_DEG);
+            s->recline_lo_deg = r[0];
+            s->recline_hi_deg = r[1];
+            s->recline_step_deg = r[2];
+            s->n_reclines = 0;
+            return 0;
+        }
     }
     return numbers("recline", value, SEG_RECLINE_MIN_DEG, SEG_RECLINE_MAX_DEG,
                    s->reclines, &s->n_reclines, e);
@@ -175,12 +209,12 @@ static int parse_dimension(struct seg_caseset *s, const char *opt,
         hi = SEG_STATURE_MAX_M;
     else if (strcmp(opt, "mass-kg") == 0)
         hi = SEG_MASS_MAX_KG;
+    char text[32];
     if (number(value, &v) != 0)
-        return err_set(e, ERR_USAGE, "--%s: '%s' is not a number", opt,
-                       value);
+        return bad_number(e, opt, value);
     if (!(v > 0 && v <= hi))
-        return err_set(e, ERR_USAGE, "--%s: %g is outside (0, %g]", opt, v,
-                       hi);
+        return err_set(e, ERR_USAGE, "--%s: %s is outside (0, %g]", opt,
+                       num_format(v, text, sizeof text), hi);
     for (size_t i = 0; i < s->n_bodies; i++) {
         struct seg_body *b = &s->bodies[i];
         if (strcmp(opt, "stature-m") == 0)

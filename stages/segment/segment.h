@@ -139,6 +139,9 @@ int seg_build(const struct seg_model *m, const struct seat_surface *s,
  * product is seg_caseset_get(set, i), so workers and shards can take any
  * slice.  Ids are "c000001" style from the index (1-based). */
 #define SEG_MAX_LIST 64
+/* The most values one START:STOP:STEP range may give (a recline range;
+ * a tilt or friction list holds at most SEG_MAX_LIST). */
+#define SEG_RANGE_MAX 10000000
 struct seg_caseset {
     struct seg_body bodies[SEG_MAX_LIST];
     size_t n_bodies;
