@@ -10,6 +10,9 @@
 #include "stage_io.h"
 #include "segment_run.h"
 
+#define STR_(x) #x
+#define STR(x) STR_(x) /* SEG_RANGE_MAX as text in the help */
+
 static const char usage[] =
     "usage: seat-segment [CASE OPTIONS] [-o FILE] [--datasets DIR]\n"
     "       seat-segment -i FILE|- [-o FILE] [--datasets DIR]\n"
@@ -20,7 +23,8 @@ static const char usage[] =
     "\n"
     "  -p, --posture LIST   normal, erected, slouched (default normal)\n"
     "  -r, --recline LIST   recline phi, deg, 90-180: 135, 100,170 or\n"
-    "                       START:STOP:STEP inclusive (default 135)\n"
+    "                       START:STOP:STEP inclusive, STEP > 0, at most\n"
+    "                       " STR(SEG_RANGE_MAX) " values (default 135)\n"
     "  -b, --body LIST      named bodies of datasets/bodies.csv (default\n"
     "                       paper: 1.75 m, 85 kg, 32 in waist, 44 in chest)\n"
     "      --stature-m M, --mass-kg KG, --waist-m M, --chest-m M\n"
