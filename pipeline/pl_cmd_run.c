@@ -95,8 +95,16 @@ int pl_cmd_run(struct pl_opts *o)
     if (o->sensor &&
         pl_sensor_open(&sn, o->sensor, o->sensor_layout, NULL, roi_mid(o), &e) != 0)
         return cli_report(&e);
-    if (o->dry_run)
+    if (o->dry_run) {
+        /* the plan of a sweep the run would refuse is refused too */
+        static struct seg_caseset set;
+        if (!o->in_path && pl_sweep_build(&o->sweep, &s.seg, &set, &e) != 0) {
+            if (e.code == ERR_USAGE)
+                cli_usage_error("%s", e.msg);
+            return cli_report(&e);
+        }
         return pl_pipes_print(o, o->sensor ? &sn : NULL);
+    }
     if (o->sensor) {
         pl_setup_input(&s, o->sensor);
         if (o->sensor_layout)
