@@ -97,7 +97,8 @@ COMMANDS = {
     "sensor": [["seat-frames", "X", "-o", "OUT.csv", "IN"],
                ["seat-frames", "X", "--ascii", "IN"],
                ["seat-compare", "--sensor", "IN", "X", "--show", "-i",
-                "STREAM"]],
+                "STREAM"],
+               ["seat-tui", "--dump", "--sensor", "IN"]],
     "stress-strain": [["seat-material", "-i", "IN", "-o", "OUT.csv"],
                       ["seat-material", "-i", "IN", "--png", "OUT.png"]],
 }
@@ -127,7 +128,7 @@ def is_nonfinite_text(text):
     for line in text.splitlines():
         if line.startswith("#"):
             continue
-        for field in line.split(","):
+        for field in re.split(r"[,\s|]+", line):
             if field.strip().strip('"').lower() in NONFINITE:
                 return line
     return None
