@@ -2,6 +2,7 @@
 #include "cli.h"
 #include "numtext.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <getopt.h>
 #include <gsl/gsl_errno.h>
@@ -59,8 +60,11 @@ long cli_opt_long(const char *arg, const char *opt, long lo, long hi)
     char *end;
     errno = 0;
     long v = strtol(arg, &end, 10);
-    if (end == arg || *end != '\0' || errno == ERANGE)
+    if (end == arg || *end != '\0' || isspace((unsigned char)*arg))
         cli_usage_error("%s: '%s' is not an integer", opt, arg);
+    if (errno == ERANGE)
+        cli_usage_error("%s: '%s' is out of range: too large for an integer; "
+                        "the range is [%ld, %ld]", opt, arg, lo, hi);
     if (v < lo || v > hi)
         cli_usage_error("%s: %s is outside [%ld, %ld]", opt, arg, lo, hi);
     return v;

@@ -18,6 +18,8 @@ refused "--tilt: 'nan' is not a number" seat-tui --tilt nan --dump
 refused "--recline: 'inf' is not a number" seat-tui --recline inf --dump
 refused "--recline: 180.0001 is outside [90, 180]" seat-tui --recline 180.0001 --dump
 refused "--grid-mm: 0.19 is outside [0.2, 100]" seat-pipeline --grid-mm 0.19 -o x.h5
+refused "--jobs: '99999999999999999999' is out of range: too large for an integer; the range is [1, 256]" seat-pipeline --jobs 99999999999999999999 -o x.h5
+refused "--cols: ' 30' is not an integer" seat-map --cols ' 30'
 # the documented ends of --grid-mm (seat-pipeline --help) are accepted
 range=$(seat-pipeline --help | sed -n 's/.*--grid-mm MM .*mm, \([0-9.]*\) to \([0-9.]*\) .*/\1 \2/p')
 [ "$range" = "0.2 100" ] || say "--help documents --grid-mm as '$range'"
