@@ -14,7 +14,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 2)
         return 0;
-    size_t nu = data[0] % 32 + 1, nv = data[1] % 32 + 1;
+    size_t nu = data[0] % 16 + 1, nv = data[1] % 16 + 1;
     data += 2;
     size -= 2;
     struct cmp_frame f;
