@@ -11,7 +11,8 @@ disk    every writer onto a full disk: a 64 KiB tmpfs (when mount works,
 signal  SIGINT, SIGTERM, SIGHUP, SIGPIPE at a random point (fixed seed,
         FAULT_SEED) of long runs of seat-pipeline and of stages with -o:
         the run ends by that signal (status 128 + N) or with 64..78,
-        nothing under the final name, no temporary left.
+        nothing under the final name (unless it is whole: a signal after
+        the final rename), no temporary left.
 pipe    seat-segment --recline 90:180:0.001 | seat-forces -o x.csv with
         the producer killed (SIGKILL) at a random point: seat-forces exits
         65 naming the line (a cut record) and leaves no x.csv, or exits 0
@@ -156,6 +157,29 @@ def disk(work):
 SIGNALS = [signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGPIPE]
 
 
+def want_cases(argv):
+    """The case count of a run's complete output (90:180:STEP sweeps)."""
+    if "-i" in argv:
+        return 9001  # big.csv: 90:180:0.01
+    step = float(argv[argv.index("--recline") + 1].split(":")[2])
+    return int(round(90 / step)) + 1
+
+
+def complete(path, n_cases):
+    """A signal that came after the final rename leaves a whole file: the
+    output holds every case."""
+    if path.endswith(".h5"):
+        p = subprocess.run(["seat-convert", "-i", path],
+                           stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        if p.returncode != 0:
+            return False
+        text = p.stdout
+    else:
+        with open(path, "rb") as f:
+            text = f.read()
+    return text.count(b"\ncase,") == n_cases
+
+
 def signals(work, rng):
     runs = [
         ["seat-pipeline", "--recline", "90:180:0.01", "-o", "x.h5"],
@@ -174,7 +198,7 @@ def signals(work, rng):
             out = argv[-1]
             p = subprocess.Popen(argv, cwd=d, stdout=subprocess.DEVNULL,
                                  stderr=subprocess.PIPE)
-            delay = rng.uniform(0.1, 0.8)
+            delay = rng.uniform(0.05, 0.5)
             time.sleep(delay)
             ended_first = p.poll() is not None
             if not ended_first:
@@ -196,7 +220,8 @@ def signals(work, rng):
                 report("status", argv[0], cls, "%s: exit %d" % (what, rc),
                        argv)
             left = listing(d)
-            if out in left and rc != 0:
+            if out in left and rc != 0 and \
+                    not complete(os.path.join(d, out), want_cases(argv)):
                 report("final-name", argv[0], cls, "%s: %s left after exit %d"
                        % (what, out, rc), argv)
             others = [f for f in left if f != out]
