@@ -1,6 +1,8 @@
 /* cli.c - glue for programs' main(): messages, options, exit statuses. */
 #include "cli.h"
+#include "numtext.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <getopt.h>
 #include <gsl/gsl_errno.h>
@@ -41,11 +43,13 @@ void cli_usage_error(const char *fmt, ...)
 
 double cli_opt_double(const char *arg, const char *opt, double lo, double hi)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(arg, &end);
-    if (end == arg || *end != '\0' || !isfinite(v) || errno == ERANGE)
+    double v;
+    enum num_status st = num_parse(arg, &v);
+    if (st == NUM_SYNTAX)
         cli_usage_error("%s: '%s' is not a number", opt, arg);
+    if (st != NUM_OK)
+        cli_usage_error("%s: '%s' %s; the range is [%g, %g]", opt, arg,
+                        num_status_text(st), lo, hi);
     if (!(v >= lo && v <= hi))
         cli_usage_error("%s: %s is outside [%g, %g]", opt, arg, lo, hi);
     return v;
@@ -56,8 +60,11 @@ long cli_opt_long(const char *arg, const char *opt, long lo, long hi)
     char *end;
     errno = 0;
     long v = strtol(arg, &end, 10);
-    if (end == arg || *end != '\0' || errno == ERANGE)
+    if (end == arg || *end != '\0' || isspace((unsigned char)*arg))
         cli_usage_error("%s: '%s' is not an integer", opt, arg);
+    if (errno == ERANGE)
+        cli_usage_error("%s: '%s' is out of range: too large for an integer; "
+                        "the range is [%ld, %ld]", opt, arg, lo, hi);
     if (v < lo || v > hi)
         cli_usage_error("%s: %s is outside [%ld, %ld]", opt, arg, lo, hi);
     return v;
