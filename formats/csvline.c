@@ -25,6 +25,61 @@ int fmt_grow(void **p, size_t *cap, size_t need, size_t elem)
     return 0;
 }
 
+long fmt_read_line(FILE *in, char **buf, size_t *cap, size_t max)
+{
+    size_t n = 0;
+    long rc = FMT_LINE_EOF;
+    int c;
+    flockfile(in);
+    while ((c = getc_unlocked(in)) != EOF) {
+        if (n == max) {
+            rc = FMT_LINE_LONG;
+            break;
+        }
+        if (fmt_grow((void **)buf, cap, n + 2, 1) != 0) {
+            rc = FMT_LINE_NOMEM;
+            break;
+        }
+        (*buf)[n++] = (char)c;
+        if (c == '\n')
+            break;
+    }
+    funlockfile(in);
+    if (rc != FMT_LINE_EOF || n == 0)
+        return rc;
+    (*buf)[n] = '\0';
+    return (long)n;
+}
+
+static int is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+int fmt_decimal_syntax(const char *s, int integer)
+{
+    size_t n_digits = 0;
+    if (*s == '+' || *s == '-')
+        s++;
+    for (; is_digit(*s); s++)
+        n_digits++;
+    if (!integer && *s == '.')
+        for (s++; is_digit(*s); s++)
+            n_digits++;
+    if (n_digits == 0)
+        return 0;
+    if (!integer && (*s == 'e' || *s == 'E')) {
+        s++;
+        if (*s == '+' || *s == '-')
+            s++;
+        if (!is_digit(*s))
+            return 0;
+        while (is_digit(*s))
+            s++;
+    }
+    return *s == '\0';
+}
+
 void fmt_csv_fields_reset(struct fmt_csv_fields *f)
 {
     f->n = 0;
@@ -158,13 +213,19 @@ int fmt_csv_next(struct fmt_csv *c, struct fmt_csv_rec *out, struct err *e)
 {
     fmt_csv_fields_reset(&c->fl);
     for (;;) {
-        ssize_t len = getline(&c->line, &c->line_cap, c->in);
-        if (len < 0)
+        long len = fmt_read_line(c->in, &c->line, &c->line_cap, FMT_LINE_MAX);
+        if (len == FMT_LINE_EOF)
             return at_eof(c, out, e);
         c->line_no++;
-        if ((size_t)len > FMT_LINE_MAX)
+        if (len == FMT_LINE_NOMEM)
+            return fail(c, e, c->line_no, ERR_NOMEM, "out of memory");
+        if (len == FMT_LINE_LONG)
             return fail(c, e, c->line_no, ERR_DATA,
                         "line longer than 262144 bytes");
+        if (c->line_no == 1 && len >= 4 && memcmp(c->line, "\x89HDF", 4) == 0)
+            return fail(c, e, 0, ERR_DATA, "an HDF5 archive read as a "
+                        "stream: give an archive as a regular file's name, "
+                        "not a pipe");
         if (memchr(c->line, '\0', (size_t)len) != NULL)
             return fail(c, e, c->line_no, ERR_DATA, "NUL byte in input");
         /* pstate 0: libcsv is between records (not inside a quoted field

@@ -37,6 +37,24 @@ int fmt_csv_fields_finish(struct fmt_csv_fields *f);
 /* Grow *p (capacity *cap elements of elem bytes) to hold need; 0 or -1. */
 int fmt_grow(void **p, size_t *cap, size_t need, size_t elem);
 
+/* Read one physical line, through its '\n' or the end of input, into *buf
+ * (capacity *cap, grown as needed and NUL-terminated), but never more than
+ * max bytes: memory stays bounded on an endless line (/dev/zero).  Returns
+ * the line's length; FMT_LINE_EOF at the end of input or on a read error
+ * (tell them apart with ferror); FMT_LINE_LONG when the line is longer than
+ * max (its rest is left unread); FMT_LINE_NOMEM. */
+#define FMT_LINE_EOF (-1)
+#define FMT_LINE_LONG (-2)
+#define FMT_LINE_NOMEM (-3)
+long fmt_read_line(FILE *in, char **buf, size_t *cap, size_t max);
+
+/* 1 if s is a plain decimal number as a CSV of numbers writes it: an
+ * optional sign, digits with at most one '.', at least one digit, and an
+ * optional exponent e/E, sign, digits.  strtod also takes leading blanks,
+ * hex ("0x10", "0x1p3"), "inf", "infinity" and "nan": records refuse them.
+ * With integer set, only a sign and digits. */
+int fmt_decimal_syntax(const char *s, int integer);
+
 struct fmt_csv {
     FILE *in;
     const char *name;

@@ -149,20 +149,120 @@ const char *fmt_units_lookup(const char *kind, const char *col)
     return f ? f->units : NULL;
 }
 
+/* The physically possible range of every number column a stage reads: an
+ * input outside it is refused (a data error naming the column), so no stage
+ * computes an infinity from an absurd input.  Wide on purpose: a bound
+ * catches values no seat, body or sensor can produce, never a plausible
+ * case.  open_lo: the lower bound itself is refused (a length of 0).
+ * Columns not listed (the case's columns, checked by seg_case_check) have
+ * no range here. */
+struct col_range {
+    const char *kind, *col;
+    double lo, hi;
+    int open_lo;
+};
+
+/* The whole scene (seat, body, backrest surface) fits in +-10 m, as the
+ * measured point clouds do (pointcloud.c). */
+#define SCENE_M 10.0
+/* A body segment is shorter than the tallest stature (segment.h's 2.5 m)
+ * and lighter than the heaviest body (300 kg). */
+#define SEG_LEN_MAX_M 2.5
+#define SEG_MASS_MAX_KG_ 300.0
+/* Forces and moments: the heaviest body (300 kg) at 1 g is 3 kN; 1 MN
+ * leaves room for any lever or friction amplification. */
+#define FORCE_MAX_N 1e6
+#define MOMENT_MAX_NM 1e6
+/* Angles are stated in degrees; one full turn either way. */
+#define TURN_DEG 360.0
+/* Curvature 1/radius: a radius down to 1 um. */
+#define CURV_MAX_PER_M 1e6
+/* k = b / a, a ratio of two semi-axes within (0, 10 m] each: 1e6 is 10 m
+ * over 10 um. */
+#define K_MAX 1e6
+/* Pressure: 1 GPa crushes steel; no seat contact comes near it.  Moduli:
+ * 1 TPa is diamond's. */
+#define PRESSURE_MAX_PA 1e9
+#define MODULUS_MAX_PA 1e12
+
+static const struct col_range col_ranges[] = {
+    {"segment", "seg",         1, SEAT_N_SEG, 0},
+    {"segment", "mass_kg",     0, SEG_MASS_MAX_KG_, 0},
+    {"segment", "length_m",    0, SEG_LEN_MAX_M, 1},
+    {"segment", "x0_m",        -SCENE_M, SCENE_M, 0},
+    {"segment", "z0_m",        -SCENE_M, SCENE_M, 0},
+    {"segment", "x1_m",        -SCENE_M, SCENE_M, 0},
+    {"segment", "z1_m",        -SCENE_M, SCENE_M, 0},
+    {"segment", "joint_deg",   -TURN_DEG, TURN_DEG, 0},
+    {"segment", "com_m",       0, SEG_LEN_MAX_M, 0},
+    {"segment", "contact",     0, 1, 0},
+    {"segment", "contact_m",   0, SEG_LEN_MAX_M, 0},
+    {"segment", "contact_v_m", -SCENE_M, SCENE_M, 0},
+    {"segment", "radius_v_m",  0, SCENE_M, 1},
+    {"segment", "radius_h_m",  0, SCENE_M, 1},
+    {"segment", "lateral_m",   -SCENE_M, SCENE_M, 0},
+    {"force",   "seg",         1, SEAT_N_SEG, 0},
+    {"force",   "contact",     0, 1, 0},
+    {"force",   "dropped",     0, 1, 0},
+    {"force",   "delta_deg",   -TURN_DEG, TURN_DEG, 0},
+    {"force",   "fn_N",        -FORCE_MAX_N, FORCE_MAX_N, 0},
+    {"force",   "ft_N",        -FORCE_MAX_N, FORCE_MAX_N, 0},
+    {"force",   "ff_N",        -FORCE_MAX_N, FORCE_MAX_N, 0},
+    {"force",   "fd_N",        -FORCE_MAX_N, FORCE_MAX_N, 0},
+    {"force",   "fperp_N",     -FORCE_MAX_N, FORCE_MAX_N, 0},
+    {"force",   "moment_Nm",   -MOMENT_MAX_NM, MOMENT_MAX_NM, 0},
+    {"ellipse", "seg",         1, SEAT_N_SEG, 0},
+    {"ellipse", "u_m",         -SCENE_M, SCENE_M, 0},
+    {"ellipse", "v_m",         -SCENE_M, SCENE_M, 0},
+    {"ellipse", "theta_deg",   -TURN_DEG, TURN_DEG, 0},
+    {"ellipse", "F_N",         0, FORCE_MAX_N, 0},
+    {"ellipse", "A_per_m",     0, CURV_MAX_PER_M, 0},
+    {"ellipse", "B_per_m",     0, CURV_MAX_PER_M, 0},
+    {"ellipse", "k",           0, K_MAX, 1},
+    {"ellipse", "a_m",         0, SCENE_M, 1},
+    {"ellipse", "b_m",         0, SCENE_M, 1},
+    {"ellipse", "p0_Pa",       0, PRESSURE_MAX_PA, 0},
+    {"ellipse", "Es_Pa",       0, MODULUS_MAX_PA, 1},
+    {"ellipse", "Eh_Pa",       0, MODULUS_MAX_PA, 1},
+    {"ellipse", "moduli_clamped", 0, 1, 0},
+};
+
+/* 0, or a data error when column col of kind holds v outside its range (a
+ * NaN, a missing optional value, passes). */
+static int check_range(const struct fmt_record *rec, const char *kind,
+                       const char *col, double v, struct err *e)
+{
+    for (size_t i = 0; i < sizeof col_ranges / sizeof col_ranges[0]; i++) {
+        const struct col_range *r = &col_ranges[i];
+        if (strcmp(r->kind, kind) != 0 || strcmp(r->col, col) != 0)
+            continue;
+        if (isnan(v) || ((r->open_lo ? v > r->lo : v >= r->lo) && v <= r->hi))
+            return 0;
+        err_set(e, ERR_DATA, "column '%s': %.17g is outside %c%g, %g]", col,
+                v, r->open_lo ? '(' : '[', r->lo, r->hi);
+        if (e && e->line == 0)
+            e->line = rec->line;
+        return ERR_DATA;
+    }
+    return 0;
+}
+
 static int read_field(const struct fmt_record *rec, const struct fmt_field *f,
                       char *base, struct err *e)
 {
     void *p = base + f->offset;
     switch (f->type) {
-    case FMT_DBL:
-        return fmt_record_double(rec, f->name, f->required, (double *)p, e);
+    case FMT_DBL: {
+        int rc = fmt_record_double(rec, f->name, f->required, (double *)p, e);
+        return rc ? rc : check_range(rec, rec->kind, f->name, *(double *)p, e);
+    }
     case FMT_INT: {
         long v;
         int rc = fmt_record_long(rec, f->name, f->required, -2147483647L,
                                  2147483647L, &v, e);
         if (rc == 0)
             *(int *)p = (int)v;
-        return rc;
+        return rc ? rc : check_range(rec, rec->kind, f->name, (double)v, e);
     }
     case FMT_STR:
     case FMT_CHAR: {

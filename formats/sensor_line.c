@@ -57,8 +57,8 @@ int sns_lines_next(struct sns_lines *l, struct err *e)
         return l->eof ? 0 : 1;
     }
     off_t at = ftello(l->in);
-    ssize_t n = getline(&l->buf, &l->cap, l->in);
-    if (n < 0) {
+    long n = fmt_read_line(l->in, &l->buf, &l->cap, FMT_LINE_MAX);
+    if (n == FMT_LINE_EOF) {
         if (ferror(l->in)) {
             err_set(e, ERR_IO, "read error");
             err_at(e, l->name, l->no);
@@ -70,7 +70,9 @@ int sns_lines_next(struct sns_lines *l, struct err *e)
     }
     l->no++;
     l->off = at;
-    if ((size_t)n > FMT_LINE_MAX) {
+    if (n == FMT_LINE_NOMEM)
+        return err_set(e, ERR_NOMEM, "out of memory");
+    if (n == FMT_LINE_LONG) {
         sns_fail(l, e, "line longer than %d bytes", FMT_LINE_MAX);
         return -1;
     }

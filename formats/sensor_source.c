@@ -168,6 +168,31 @@ static int index_add(struct sns_source *s, off_t off, long line, long number,
     return 0;
 }
 
+/* The largest raw cell magnitude a frame may hold: 1e9 in any unit a mat
+ * reports (Pa, kPa, mmHg, psi, raw counts) is beyond any pressure a seated
+ * body makes (1 GPa in Pa crushes steel) and keeps sums of squares over a
+ * million cells far from overflow, so no statistic comes out infinite. */
+#define SNS_CELL_MAX 1e9
+
+/* Refuse a frame with a cell outside [-SNS_CELL_MAX, SNS_CELL_MAX] (NaN is a
+ * missing cell and passes). */
+static int check_cells(const struct sns_source *s, struct err *e)
+{
+    for (int k = 0; k < s->n_pads; k++) {
+        const struct sns_frame *f = &s->pad[k];
+        for (size_t i = 0; f->cells != NULL && i < f->rows * f->cols; i++)
+            if (fabs(f->cells[i]) > SNS_CELL_MAX) {
+                err_set(e, ERR_DATA, "frame %ld, pad %d, row %zu, column "
+                        "%zu: cell %g is outside [-%g, %g]", f->frame,
+                        k + 1, i / f->cols + 1, i % f->cols + 1,
+                        f->cells[i], SNS_CELL_MAX, SNS_CELL_MAX);
+                err_at(e, s->l.name, f->line);
+                return ERR_DATA;
+            }
+    }
+    return 0;
+}
+
 /* Scan the file once: header, then every block, noting where each starts. */
 static int scan(struct sns_source *s, struct err *e)
 {
@@ -182,6 +207,8 @@ static int scan(struct sns_source *s, struct err *e)
             return e->code ? (int)e->code : ERR_DATA;
         if (got == 0)
             break;
+        if ((rc = check_cells(s, e)) != 0)
+            return rc;
         if (pads < 0)
             pads = s->n_pads;
         else if (s->n_pads != pads) {

@@ -255,9 +255,9 @@ int fmt_record_double(const struct fmt_record *rec, const char *name,
     char *end;
     errno = 0;
     double v = strtod(s, &end);
-    if (end == s || *end != '\0')
-        return field_err(rec, e, "column '%s': '%s' is not a number", name,
-                         s);
+    if (end == s || *end != '\0' || !fmt_decimal_syntax(s, 0))
+        return field_err(rec, e, "column '%s': '%s' is not a number",
+                         name, s);
     if (!isfinite(v))
         return field_err(rec, e, "column '%s': '%s' is not a finite number",
                          name, s);
@@ -285,7 +285,8 @@ int fmt_record_long(const struct fmt_record *rec, const char *name,
     char *end;
     errno = 0;
     long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || errno == ERANGE)
+    if (end == s || *end != '\0' || errno == ERANGE ||
+        !fmt_decimal_syntax(s, 1))
         return field_err(rec, e, "column '%s': '%s' is not an integer", name,
                          s);
     if (v < lo || v > hi) {

@@ -226,9 +226,9 @@ int fmt_table_num(const struct fmt_table *t, size_t row, int col, double lo,
         char *end;
         errno = 0;
         double v = strtod(s, &end);
-        if (end == s || *end != '\0')
-            rc = err_set(e, ERR_DATA, "column '%s': '%s' is not a number",
-                         name, s);
+        if (end == s || *end != '\0' || !fmt_decimal_syntax(s, 0))
+            rc = err_set(e, ERR_DATA,
+                         "column '%s': '%s' is not a number", name, s);
         else if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1))
             rc = err_set(e, ERR_DATA, "column '%s': '%s' is not finite",
                          name, s);

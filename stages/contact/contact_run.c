@@ -124,6 +124,10 @@ static int one_case(struct contact_run *r, const struct fmt_group *g,
         return refuse(r, wr, c.id, &ce, e);
     }
     rc = seat_get(r, c.seat, &s, &ce);
+    if (rc != 0 && r->seat != NULL) {
+        *e = ce; /* --seat names one file for every case: fatal */
+        return rc;
+    }
     if (rc == 0)
         rc = cnt_solve(&r->p, &c, s, seg, frc, el, &n, &ce);
     if (rc == ERR_NOMEM || rc == ERR_INTERNAL || rc == ERR_IO)

@@ -17,6 +17,7 @@
 #include "material_figure.h"
 #include "material_fit.h"
 #include "stressstrain.h"
+#include "stream.h"
 #include "table.h"
 
 /* Samples of the fitted curves in the figure. */
@@ -159,6 +160,23 @@ static void default_name(const char *path, char name[64])
             *p = '_';
 }
 
+/* Count the lines of the next chunk of input: 1 when the current line
+ * (line_len bytes so far, number *line_no) grows past the stream's line
+ * limit, so an endless line is refused before it fills memory. */
+static int too_long_line(const char *chunk, size_t n, size_t *line_len,
+                         long *line_no)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (chunk[i] == '\n') {
+            *line_len = 0;
+            ++*line_no;
+        } else if (++*line_len >= FMT_LINE_MAX) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /* Read all of FILE (or stdin) and parse it as stress-strain points. */
 static int read_points(const char *path, struct fmt_ss_data **d,
                        struct err *e)
@@ -173,9 +191,18 @@ static int read_points(const char *path, struct fmt_ss_data **d,
     if (f == NULL)
         return e->code;
     char *buf = NULL;
-    size_t len = 0, cap = 0, got;
+    size_t len = 0, cap = 0, got, line_len = 0;
+    long line_no = 1;
     char chunk[8192];
     while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+        if (too_long_line(chunk, got, &line_len, &line_no)) {
+            free(buf);
+            if (f != stdin)
+                fclose(f);
+            err_set(e, ERR_DATA, "line longer than %d bytes", FMT_LINE_MAX);
+            err_at(e, name, line_no);
+            return ERR_DATA;
+        }
         if (len + got > cap) {
             cap = 2 * (len + got);
             char *nb = realloc(buf, cap);
