@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "input.h"
 #include "units.h"
 
 void sns_options_init(struct sns_options *o)
@@ -281,12 +282,11 @@ int sns_open_stream(struct sns_source **out, FILE *f, const char *name,
 int sns_open(struct sns_source **out, const char *path,
              const struct sns_options *o, struct err *e)
 {
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        err_set(e, ERR_NOINPUT, "cannot open sensor file %s: %s", path,
-                strerror(errno));
-        return ERR_NOINPUT;
-    }
+    if (path == NULL || strcmp(path, "-") == 0)
+        return err_set(e, ERR_USAGE, "a sensor file must be a file, not stdin");
+    FILE *f = fmt_input_open(path, e);
+    if (f == NULL)
+        return e ? (int)e->code : ERR_NOINPUT;
     struct sns_source *s = NULL;
     int rc = sns_open_stream(&s, f, path, o, e);
     if (rc != 0) {

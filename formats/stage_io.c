@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "archive.h"
+#include "input.h"
 
 static int is_std(const char *p)
 {
@@ -17,16 +18,6 @@ static int is_h5_name(const char *p)
     size_t n = p ? strlen(p) : 0;
     return (n > 3 && strcmp(p + n - 3, ".h5") == 0) ||
            (n > 5 && strcmp(p + n - 5, ".hdf5") == 0);
-}
-
-static int is_hdf5(FILE *f)
-{
-    static const unsigned char sig[8] = {0x89, 'H', 'D', 'F',
-                                         '\r', '\n', 0x1a, '\n'};
-    unsigned char b[8];
-    size_t n = fread(b, 1, sizeof b, f);
-    rewind(f);
-    return n == sizeof b && memcmp(b, sig, sizeof b) == 0;
 }
 
 /* The archive's records as a stream in an unnamed temporary file. */
@@ -103,17 +94,16 @@ int fmt_stage_open(struct fmt_stage_io *io, const char *in_path,
     memset(io, 0, sizeof *io);
     if (in_path != NULL) {
         io->in_name = is_std(in_path) ? "<stdin>" : in_path;
-        io->in = is_std(in_path) ? stdin : fopen(in_path, "r");
-        if (io->in == NULL)
-            return err_set(e, ERR_NOINPUT, "cannot open %s: %s", in_path,
-                           strerror(errno));
-        if (io->in != stdin && !is_hdf5(io->in) && is_h5_name(in_path)) {
+        int archive = fmt_input_is_hdf5(in_path);
+        if ((io->in = fmt_input_open(in_path, e)) == NULL)
+            return e ? (int)e->code : ERR_NOINPUT;
+        if (!archive && is_h5_name(in_path)) {
             err_set(e, ERR_DATA, "named as an archive, but not an HDF5 file "
                     "(no HDF5 signature)");
             err_at(e, in_path, 0);
             goto fail;
         }
-        if (io->in != stdin && is_hdf5(io->in)) {
+        if (archive) {
             fclose(io->in);
             if ((io->in = archive_to_stream(in_path, e)) == NULL)
                 goto fail;

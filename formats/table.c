@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "csvline.h"
+#include "input.h"
 
 static char *dup_str(const char *s)
 {
@@ -162,10 +163,11 @@ static int load_stream(FILE *f, const char *name, struct fmt_table **out,
 
 int fmt_table_load(const char *path, struct fmt_table **out, struct err *e)
 {
-    FILE *f = fopen(path, "r");
+    if (path == NULL || strcmp(path, "-") == 0)
+        return err_set(e, ERR_USAGE, "a table must be a file, not stdin");
+    FILE *f = fmt_input_open(path, e);
     if (f == NULL)
-        return err_set(e, ERR_NOINPUT, "cannot open %s: %s", path,
-                       strerror(errno));
+        return e ? (int)e->code : ERR_NOINPUT;
     int rc = load_stream(f, path, out, e);
     fclose(f);
     return rc;

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "input.h"
 #include "schema.h"
 
 void pl_source_sweep(struct pl_source *src, const struct seg_caseset *set)
@@ -60,10 +61,10 @@ int pl_source_file(struct pl_source *src, const char *path, int count,
     memset(src, 0, sizeof *src);
     src->kind = PL_SRC_FILE;
     src->name = is_stdin ? "<stdin>" : path;
-    src->f = is_stdin ? stdin : fopen(path, "r");
+    src->f = fmt_input_open(path, e);
     src->n_total = src->hi = SIZE_MAX;
     if (!src->f)
-        return err_set(e, ERR_NOINPUT, "%s: cannot open", path);
+        return e ? (int)e->code : ERR_NOINPUT;
     if (count) {
         struct seat_case c;
         size_t n = 0;

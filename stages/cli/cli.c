@@ -1,5 +1,6 @@
 /* cli.c - glue for programs' main(): messages, options, exit statuses. */
 #include "cli.h"
+#include "input.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -138,43 +139,13 @@ int cli_version(void)
 
 FILE *cli_open_in(const char *path, const char **name_out, struct err *e)
 {
-    if (path == NULL || strcmp(path, "-") == 0) {
-        *name_out = "<stdin>";
-        return stdin;
-    }
-    *name_out = path;
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
-        err_set(e, ERR_NOINPUT, "cannot open: %s", strerror(errno));
-        err_at(e, path, 0);
-        return NULL;
-    }
-    /* A directory opens but cannot be read: say so now. */
-    int c = getc(f);
-    if (c == EOF && ferror(f)) {
-        err_set(e, ERR_NOINPUT, "cannot read: %s", strerror(errno));
-        err_at(e, path, 0);
-        fclose(f);
-        return NULL;
-    }
-    if (c != EOF)
-        ungetc(c, f);
-    return f;
+    *name_out = path == NULL || strcmp(path, "-") == 0 ? "<stdin>" : path;
+    return fmt_input_open(path, e);
 }
 
 int cli_is_hdf5(const char *path)
 {
-    static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n',
-                                         0x1a, '\n'};
-    unsigned char buf[8];
-    if (path == NULL || strcmp(path, "-") == 0)
-        return 0;
-    FILE *f = fopen(path, "rb");
-    if (f == NULL)
-        return 0;
-    size_t n = fread(buf, 1, sizeof buf, f);
-    fclose(f);
-    return n == sizeof buf && memcmp(buf, sig, sizeof sig) == 0;
+    return fmt_input_is_hdf5(path);
 }
 
 int cli_is_h5_name(const char *path)

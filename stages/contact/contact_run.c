@@ -153,8 +153,8 @@ int contact_run_stream(struct contact_run *r, struct fmt_reader *rd,
     fmt_group_init(&g);
     while ((got = fmt_group_next(rd, wr, &g, e)) == 1) {
         if ((rc = one_case(r, &g, wr, e)) != 0) {
-            if (e->line == 0 && g.n > 0)
-                e->line = g.recs[0]->line;
+            if (e->file[0] == '\0' && e->line == 0 && g.n > 0)
+                e->line = g.recs[0]->line; /* an error of this stream's */
             err_at(e, fmt_reader_name(rd), e->line);
             break;
         }
