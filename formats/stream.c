@@ -6,11 +6,14 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "csvline.h"
+#include "id_set.h"
 
 struct hdr_node {
     struct fmt_header *h;  /* counted: the reader holds one reference */
@@ -24,6 +27,8 @@ struct fmt_reader {
     struct fmt_record rec;
     struct fmt_record *pending; /* a `case` read ahead by fmt_group_next */
     long line;
+    char *case_id;              /* id of the last `case` record; NULL */
+    struct fmt_id_set seen;     /* every case id read so far */
 };
 
 static char *xstrdup(const char *s)
@@ -78,6 +83,8 @@ void fmt_reader_close(struct fmt_reader *rd)
         free(n);
     }
     fmt_record_free(rd->pending);
+    free(rd->case_id);
+    fmt_id_set_free(&rd->seen);
     free(rd);
 }
 
@@ -207,10 +214,69 @@ static int read_one(struct fmt_reader *rd, const struct fmt_record **out,
     }
 }
 
+static int case_fail(struct fmt_reader *rd, const struct fmt_record *rec,
+                     struct err *e, int code, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+static int case_fail(struct fmt_reader *rd, const struct fmt_record *rec,
+                     struct err *e, int code, const char *fmt, ...)
+{
+    char msg[sizeof e->msg];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    err_set(e, code, "%s", msg);
+    err_at(e, rd->csv.name, rec->line);
+    return -1;
+}
+
+/* Records are grouped by position (a case's records follow its `case`
+ * record), so the position must agree with the record's own `case` column,
+ * and a case id may appear only once in a stream.  Records before the first
+ * case are not grouped and not checked.  Either is fatal: the
+ * stream is corrupt, not one case unsolvable. */
+static int check_case(struct fmt_reader *rd, const struct fmt_record *rec,
+                      struct err *e)
+{
+    if (rec->is_comment)
+        return 0;
+    if (strcmp(rec->kind, "case") == 0) {
+        const char *id = fmt_record_str(rec, "id");
+        if (id == NULL)
+            return case_fail(rd, rec, e, ERR_DATA, "case record without an id");
+        int added = fmt_id_set_add(&rd->seen, id);
+        char *copy = added < 0 ? NULL : xstrdup(id);
+        if (copy == NULL)
+            return case_fail(rd, rec, e, ERR_NOMEM, "out of memory");
+        free(rd->case_id);
+        rd->case_id = copy;
+        if (!added)
+            return case_fail(rd, rec, e, ERR_DATA,
+                             "case id '%.200s' repeats an earlier case's id "
+                             "(each case once per stream)", id);
+        return 0;
+    }
+    int col = fmt_record_col(rec, "case");
+    if (col < 0)
+        return 0;
+    const char *id = rec->fields[col] ? rec->fields[col] : "";
+    if (rd->case_id == NULL)
+        return 0; /* before the first case: passed through, not grouped */
+    if (strcmp(id, rd->case_id) != 0)
+        return case_fail(rd, rec, e, ERR_DATA,
+                         "%.40s record of case '%.100s' follows case "
+                         "'%.100s' (a case's records must follow its own "
+                         "case record)", rec->kind, id, rd->case_id);
+    return 0;
+}
+
 int fmt_reader_next(struct fmt_reader *rd, const struct fmt_record **out,
                     struct err *e)
 {
-    return read_one(rd, out, e);
+    int got = read_one(rd, out, e);
+    if (got == 1 && check_case(rd, *out, e) != 0)
+        return -1;
+    return got;
 }
 
 int fmt_record_col(const struct fmt_record *rec, const char *name)
@@ -673,7 +739,7 @@ int fmt_group_next(struct fmt_reader *rd, struct fmt_writer *wr,
     }
     for (;;) {
         const struct fmt_record *r;
-        int got = read_one(rd, &r, e);
+        int got = fmt_reader_next(rd, &r, e);
         if (got < 0)
             return -1;
         if (got == 0)

@@ -62,7 +62,11 @@ int fmt_reader_open(struct fmt_reader **out, FILE *in, const char *name,
  * lines are consumed here; a record before its header, a field count that
  * disagrees with the header, malformed CSV, a NUL byte or an over-long line
  * are data errors.  An input with no record and no comment at all is a data
- * error ("empty input"). */
+ * error ("empty input").  Records are grouped by case by position, so after
+ * the first `case` record a record whose `case` column is not the id of the
+ * `case` record before it, and a `case` id seen before in this stream, are
+ * data errors too (fatal: the stream is corrupt; FILE:LINE names the
+ * record).  Every stage reads through here, so all of them check. */
 int fmt_reader_next(struct fmt_reader *rd, const struct fmt_record **out,
                     struct err *e);
 

@@ -14,7 +14,7 @@ expect 66 "$m" o.h5 seat-map -i d -o o.h5
 expect 66 "$m" o.h5 seat-convert -i d -o o.h5
 expect 66 "$m" o.csv seat-material --data d -o o.csv
 expect 66 "$m" - seat-frames --pitch 0.01 d
-expect 66 "$m" o.csv seat-compare --pitch 0.01 --sensor d -i frc.csv -o o.csv
+expect 66 "$m" - seat-compare --pitch 0.01 --sensor d -i frc.csv
 expect 66 "$m" - seat-compare --pitch 0.01 --sensor mx.csv -i d
 expect 66 "$m" o.h5 seat-pipeline ingest -i d -o o.h5
 expect 66 "$m" o.h5 seat-pipeline -i d -o o.h5
