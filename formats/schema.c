@@ -70,7 +70,7 @@ static const struct fmt_field ellipse_fields[] = {
     F(struct seat_ellipse, side,           "",       FMT_CHAR, 1),
     F(struct seat_ellipse, u_m,            "m",      FMT_DBL,  1),
     F(struct seat_ellipse, v_m,            "m",      FMT_DBL,  1),
-    F(struct seat_ellipse, theta_deg,      "degree", FMT_DBL,  0),
+    F(struct seat_ellipse, theta_deg,      "degree", FMT_DBL,  1),
     F(struct seat_ellipse, F_N,            "N",      FMT_DBL,  1),
     F(struct seat_ellipse, A_per_m,        "m-1",    FMT_DBL,  1),
     F(struct seat_ellipse, B_per_m,        "m-1",    FMT_DBL,  1),
@@ -238,8 +238,9 @@ static int check_range(const struct fmt_record *rec, const char *kind,
             continue;
         if (isnan(v) || ((r->open_lo ? v > r->lo : v >= r->lo) && v <= r->hi))
             return 0;
-        err_set(e, ERR_DATA, "column '%s': %.17g is outside %c%g, %g]", col,
-                v, r->open_lo ? '(' : '[', r->lo, r->hi);
+        const char *text = fmt_record_str(rec, col);
+        err_set(e, ERR_DATA, "column '%s': %.40s is outside %c%g, %g]", col,
+                text ? text : "?", r->open_lo ? '(' : '[', r->lo, r->hi);
         if (e && e->line == 0)
             e->line = rec->line;
         return ERR_DATA;
@@ -350,9 +351,17 @@ int fmt_schema_write(struct fmt_writer *wr, const struct fmt_schema *s,
         const void *p = base + f->offset;
         cols[n] = f->name;
         switch (f->type) {
-        case FMT_DBL:
-            vals[n] = fmt_dtoa(*(const double *)p, num[n]);
+        case FMT_DBL: {
+            double v = *(const double *)p;
+            /* the one number writer of the stages' records: never inf, and
+             * NaN (written as an empty field) only where a value is optional */
+            if (isinf(v) || (isnan(v) && f->required))
+                return err_set(e, ERR_INTERNAL, "internal error: %s column "
+                               "'%s' would be written as %s", s->kind,
+                               f->name, isnan(v) ? "nan" : "inf");
+            vals[n] = fmt_dtoa(v, num[n]);
             break;
+        }
         case FMT_INT:
             snprintf(num[n], 32, "%d", *(const int *)p);
             vals[n] = num[n];

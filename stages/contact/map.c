@@ -305,6 +305,12 @@ static int raster(const struct map_grid *g, const struct seat_ellipse *el,
         if (mirror)
             k++; /* its mirror image is drawn */
     }
+    /* No map leaves with a non-finite cell: the readers bound p0_Pa and the
+     * semi-axes (schema.c), so one here is a bug, not bad data. */
+    for (size_t i = 0; i < g->nu * g->nv; i++)
+        if (!isfinite(cells_Pa[i]))
+            return err_set(e, ERR_INTERNAL, "internal error: map cell %zu is "
+                           "not finite (the map is not written)", i);
     return 0;
 }
 

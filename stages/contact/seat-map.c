@@ -31,7 +31,7 @@ static const char usage[] =
     "                          (at most 8), drawn by gnuplot, in kPa\n"
     "  -o, --output FILE.h5    an archive: every record and /maps/pressure\n"
     "Selection and drawing:\n"
-    "  --case ID               only the case with this id\n"
+    "  --case ID               only the case with this id (none: exit 65)\n"
     "  --title TEXT            the PNG's figure title\n"
     "  --roi U0,U1,V0,V1       a rectangle (m) drawn on every PNG panel\n"
     "  --cols N                the ASCII map's width in characters (default 80)\n"
@@ -295,9 +295,12 @@ static int run(const struct opts *o, struct fmt_reader *rd,
 {
     struct fmt_group gr;
     struct map_grid g;
-    int have_grid = 0, got, rc = 0;
+    int have_grid = 0, got, rc = 0, matched = 0;
     fmt_group_init(&gr);
     while ((got = fmt_group_next(rd, NULL, &gr, e)) == 1) {
+        const char *id = fmt_record_str(gr.recs[0], "id");
+        if (o->only && id && strcmp(id, o->only) == 0)
+            matched = 1;
         for (size_t i = 0; ar && i < gr.n && rc == 0; i++)
             rc = fmt_archive_put_record(ar, gr.recs[i], e);
         if (rc == 0)
@@ -310,6 +313,12 @@ static int run(const struct opts *o, struct fmt_reader *rd,
     if (got < 0)
         rc = e->code;
     fmt_group_fini(&gr);
+    if (rc == 0 && o->only && !matched) {
+        err_set(e, ERR_DATA, "no case '%.200s' in the stream (--case)",
+                o->only);
+        err_at(e, fmt_reader_name(rd), 0);
+        rc = ERR_DATA;
+    }
     if (rc == 0 && o->png && ps->n == 0)
         rc = err_set(e, ERR_DATA, "no case to draw%s",
                      o->only ? " (--case matched none)" : "");

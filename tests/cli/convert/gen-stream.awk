@@ -9,7 +9,7 @@ BEGIN {
     hc = "#case,id,posture,recline_deg,stature_m,mass_kg,tilt,friction,seat"
     hs = "#segment,case,seg,name,mass_kg,length_m,x0_m,z0_m,x1_m,z1_m,joint_deg,com_m,contact"
     hf = "#force,case,seg,contact,delta_deg,fn_N,ft_N,ff_N,fd_N"
-    he = "#ellipse,case,seg,side,u_m,v_m,F_N,A_per_m,B_per_m,k,a_m,b_m,p0_Pa"
+    he = "#ellipse,case,seg,side,u_m,v_m,theta_deg,F_N,A_per_m,B_per_m,k,a_m,b_m,p0_Pa"
     hx = "#error,case,stage,message"
     split("feet calf thigh pelvis lumbar thoracic2 thoracic1 cervical head", nm, " ")
     r = 0
@@ -33,7 +33,7 @@ BEGIN {
             for (side = 0; side < 2 && r < n; side++) {
                 if (c == 0 && s == 4 && side == 0) print he
                 print "ellipse," id "," s "," (side ? "R" : "L") "," dec(0, 5 + side) "," \
-                    dec(0, s) "," dec(100 + c % 50, side + 1) ",20,12.5,0.75,0.03,0.02," \
+                    dec(0, s) ",0," dec(100 + c % 50, side + 1) ",20,12.5,0.75,0.03,0.02," \
                     (3000 + c % 977); r++
             }
         if (c % 100 == 99 && r < n) {

@@ -33,3 +33,22 @@ finish() {
     [ "$fails" -eq 0 ] || { echo "$fails failed"; exit 1; }
     exit 0
 }
+# setcol KIND COL VALUE IN OUT: copy IN to OUT with column COL of the first
+# KIND record set to VALUE (records without quoted commas); prints that
+# record's line number.
+setcol() {
+    awk -F, -v OFS=, -v kind="$1" -v col="$2" -v val="$3" '
+        $1 == "#" kind { for (i = 2; i <= NF; i++) if ($i == col) c = i }
+        $1 == kind && c && !done { $c = val; done = 1; print NR > "/dev/stderr" }
+        { print }' "$4" 2>setcol.line > "$5"
+    cat setcol.line
+}
+# dropcol KIND COL IN OUT: copy IN to OUT without column COL of KIND.
+dropcol() {
+    awk -F, -v OFS=, -v kind="$1" -v col="$2" '
+        $1 == "#" kind { for (i = 2; i <= NF; i++) if ($i == col) c = i }
+        ($1 == "#" kind || $1 == kind) && c {
+            s = ""; for (i = 1; i <= NF; i++) if (i != c) s = s (s == "" ? "" : ",") $i
+            print s; next }
+        { print }' "$3" > "$4"
+}

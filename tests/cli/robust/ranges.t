@@ -1,0 +1,86 @@
+# Issue 18 item 9 and 11: every stage checks the physical range of the
+# numbers it reads (formats/schema.c's range table, sensor cells in
+# formats/sensor_source.c), so nothing non-finite is computed or written;
+# numbers in records are plain decimals.  Each refusal: exit 65, FILE:LINE
+# and the column, no output file.
+. "$CASE_DIR/lib.inc"
+seat-segment --recline 120,150 > s.csv && seat-forces -i s.csv > f.csv &&
+    seat-contact -i f.csv > c.csv || exit 1
+# the reproducers of the issue
+n=$(setcol ellipse p0_Pa 1e100 c.csv bad.csv)
+expect 65 "^seat-map: bad.csv:$n: column 'p0_Pa': 1e100 is outside \[0, 1e\+09\]" \
+    o.h5 seat-map -i bad.csv -o o.h5
+expect 65 "^seat-map: bad.csv:$n: column 'p0_Pa'" - seat-map --ascii -i bad.csv
+grep -q 'nan\|inf' out.txt && { echo "FAIL: seat-map printed nan/inf"; fails=$((fails + 1)); }
+expect 65 "^seat-pipeline: bad.csv:$n: column 'p0_Pa'" o.h5 \
+    seat-pipeline ingest -i bad.csv -o o.h5
+n=$(setcol segment mass_kg 1e300 s.csv bad.csv)
+expect 65 "^seat-forces: bad.csv:$n: column 'mass_kg': 1e300 is outside \[0, 300\]" \
+    o.csv seat-forces -i bad.csv -o o.csv
+printf '1,2\n3,1e160\n' > mx.csv
+expect 65 '^seat-frames: mx.csv:1: frame 1, pad 1, row 2, column 2: cell 1e\+160 is outside' \
+    - seat-frames --pitch 0.01 mx.csv
+expect 65 '^seat-compare: mx.csv:1: frame 1, pad 1, row 2, column 2: cell 1e\+160' \
+    - seat-compare --pitch 0.01 --sensor mx.csv -i c.csv
+# negative or zero semi-axes, negative pressure and force
+for col in a_m b_m; do
+    for v in -0.01 0; do
+        n=$(setcol ellipse $col $v c.csv bad.csv)
+        expect 65 "^seat-map: bad.csv:$n: column '$col': $v is outside \(0, 10\]" \
+            o.h5 seat-map -i bad.csv -o o.h5
+    done
+done
+n=$(setcol ellipse p0_Pa -5 c.csv bad.csv)
+expect 65 "^seat-map: bad.csv:$n: column 'p0_Pa': -5 is outside" o.h5 \
+    seat-map -i bad.csv -o o.h5
+n=$(setcol ellipse F_N -1 c.csv bad.csv)
+expect 65 "^seat-map: bad.csv:$n: column 'F_N': -1 is outside" o.h5 \
+    seat-map -i bad.csv -o o.h5
+# segment lengths, angles; force values into seat-contact
+n=$(setcol segment length_m 1e6 s.csv bad.csv)
+expect 65 "^seat-forces: bad.csv:$n: column 'length_m'" o.csv \
+    seat-forces -i bad.csv -o o.csv
+n=$(setcol segment joint_deg 1e5 s.csv bad.csv)
+expect 65 "^seat-forces: bad.csv:$n: column 'joint_deg'" o.csv \
+    seat-forces -i bad.csv -o o.csv
+n=$(setcol force fn_N 1e30 f.csv bad.csv)
+expect 65 "^seat-contact: bad.csv:$n: column 'fn_N': 1e30 is outside" o.csv \
+    seat-contact -i bad.csv -o o.csv
+n=$(setcol ellipse Es_Pa 1e20 c.csv bad.csv)
+expect 65 "^seat-map: bad.csv:$n: column 'Es_Pa'" o.h5 seat-map -i bad.csv -o o.h5
+# moduli in a materials file: already range-checked by material_data.c
+# numbers are plain decimals: what strtod takes beyond them is refused
+for v in 0x10 inf nan 1e infinity 0x1p3 -inf 1e- --1 1.2.3 . 1,5 '"1 "'; do
+    n=$(setcol segment mass_kg "$v" s.csv bad.csv)
+    t=$(printf '%s' "$v" | sed 's/^"//; s/"$//; s/,.*//')
+    expect 65 "^seat-forces: bad.csv:$n: (column 'mass_kg': '$t' is not a number|record of kind 'segment' has)" \
+        o.csv seat-forces -i bad.csv -o o.csv
+done
+# a quoted blank is part of the field and refused; blanks around an
+# unquoted field are CSV padding, which libcsv strips (the number reads)
+n=$(setcol segment mass_kg '" 5"' s.csv bad.csv)
+expect 65 "^seat-forces: bad.csv:$n: column 'mass_kg': ' 5' is not a number" \
+    o.csv seat-forces -i bad.csv -o o.csv
+n=$(setcol segment seg 0x7 s.csv bad.csv)
+expect 65 "^seat-forces: bad.csv:$n: column 'seg': '0x7' is not an integer" \
+    o.csv seat-forces -i bad.csv -o o.csv
+# the forms a decimal may take all read
+for v in 12 12. .5e1 +1.2E+1 0012 ' 5' '5 '; do
+    setcol segment mass_kg "$v" s.csv ok.csv >/dev/null
+    seat-forces -i ok.csv > /dev/null || { echo "FAIL: '$v' refused"; fails=$((fails + 1)); }
+done
+# and in a data table (--surface-points)
+printf 'u_m,v_m,w_m\n0,0,0\n0.1,0,0\n0,0.1,0\n0.1,0.1,0x1\n0.2,0.2,0\n' > pts.csv
+expect 65 "^seat-contact: pts.csv:5: column 'w_m': '0x1' is not a number" o.csv \
+    seat-contact --surface-points pts.csv -i f.csv -o o.csv
+# a required column missing from the header is named (theta_deg included:
+# without it the map would silently lose the ellipses' rotation)
+for col in theta_deg a_m p0_Pa; do
+    dropcol ellipse $col c.csv bad.csv
+    expect 65 "^seat-map: bad.csv:[0-9]+: $col: required column is missing" \
+        o.h5 seat-map -i bad.csv -o o.h5
+done
+# the optional ellipse columns (Es_Pa, Eh_Pa, moduli_clamped) may be left out
+for col in Es_Pa Eh_Pa moduli_clamped; do dropcol ellipse $col c.csv c2.csv; mv c2.csv c.csv; done
+seat-map -i c.csv -o ok.h5 || { echo "FAIL: optional columns required"; fails=$((fails + 1)); }
+finish
