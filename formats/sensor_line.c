@@ -169,12 +169,23 @@ int sns_number(struct sns_lines *l, const char *text, const char *what,
 {
     if (is_blank_text(text))
         return sns_fail(l, e, "%s: empty cell, expected a number", what);
-    char *end;
+    while (*text == ' ' || *text == '\t')
+        text++;
+    char *end, digits[64];
     errno = 0;
     double v = strtod(text, &end);
+    size_t n = (size_t)(end - text);
+    /* decimal only, as in records: no hex, inf, nan (csvline.h) */
+    int decimal = n < sizeof digits;
+    if (decimal) {
+        memcpy(digits, text, n);
+        digits[n] = '\0';
+        decimal = fmt_decimal_syntax(digits, 0);
+    }
     while (*end == ' ' || *end == '\t')
         end++;
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v) ||
+        !decimal)
         return sns_fail(l, e, "%s: '%.40s' is not a number", what, text);
     *out = v;
     return 0;

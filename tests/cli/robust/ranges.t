@@ -22,6 +22,9 @@ expect 65 '^seat-frames: mx.csv:1: frame 1, pad 1, row 2, column 2: cell 1e\+160
     - seat-frames --pitch 0.01 mx.csv
 expect 65 '^seat-compare: mx.csv:1: frame 1, pad 1, row 2, column 2: cell 1e\+160' \
     - seat-compare --pitch 0.01 --sensor mx.csv -i c.csv
+printf '1,2\n3,0x10\n' > mx.csv
+expect 65 "^seat-frames: mx.csv:2: frame 1 row 2 column 2: '0x10' is not a number" \
+    - seat-frames --pitch 0.01 mx.csv
 # negative or zero semi-axes, negative pressure and force
 for col in a_m b_m; do
     for v in -0.01 0; do
