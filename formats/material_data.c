@@ -24,10 +24,11 @@ static int check_positive(const struct fmt_table *t, size_t row,
     const int n = 1000;
     for (int i = 0; i <= n; i++) {
         double p = m->p_min_Pa + (m->p_max_Pa - m->p_min_Pa) * i / n;
-        if (!(mat_modulus_Pa(m, p) > 0)) {
+        /* positive, and at most 1 TPa (diamond's modulus; schema.c) */
+        if (!(mat_modulus_Pa(m, p) > 0 && mat_modulus_Pa(m, p) <= 1e12)) {
             err_set(e, ERR_DATA,
                     "material '%s': E(P) is %g Pa at P = %g Pa, inside its "
-                    "valid range",
+                    "valid range (E must lie in (0, 1e12] Pa)",
                     m->name, mat_modulus_Pa(m, p), p);
             err_at(e, t->path, t->row_line[row]);
             return ERR_DATA;

@@ -73,6 +73,12 @@ static int read_point(const struct fmt_table *t, size_t r, int c_eps,
                 "stress is positive)", t->cols[c_sig], *sig);
         return fail(e, t, ln);
     }
+    /* 1 GPa crushes steel: no cushion or tissue test comes near it */
+    if (*sig * sig_scale > 1e9) {
+        err_set(e, ERR_DATA, "column '%s': %g is above 1 GPa, beyond any "
+                "soft material", t->cols[c_sig], *sig);
+        return fail(e, t, ln);
+    }
     *sig *= sig_scale;
     return 0;
 }

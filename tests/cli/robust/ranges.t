@@ -51,7 +51,13 @@ expect 65 "^seat-contact: bad.csv:$n: column 'fn_N': 1e30 is outside" o.csv \
     seat-contact -i bad.csv -o o.csv
 n=$(setcol ellipse Es_Pa 1e20 c.csv bad.csv)
 expect 65 "^seat-map: bad.csv:$n: column 'Es_Pa'" o.h5 seat-map -i bad.csv -o o.h5
-# moduli in a materials file: already range-checked by material_data.c
+# stress-strain data and moduli: within 1 GPa and 1 TPa
+awk 'BEGIN { print "strain,stress_Pa"; for (i = 0; i <= 20; i++) printf "%.2f,%g\n", 0.02 * i, i == 7 ? 1e300 : 1e4 * i }' > ss.csv
+expect 65 "^seat-material: ss.csv:9: column 'stress_Pa': 1e\+300 is above 1 GPa" \
+    o.csv seat-material --data ss.csv -o o.csv
+printf 'name,poisson,p_min_Pa,p_max_Pa,degree,c0,c1\nhard,0,0,1000,1,1e300,0\n' > hard.csv
+expect 65 "^seat-contact: hard.csv:2: material 'hard': E\(P\) is 1e\+300 Pa" \
+    o.csv seat-contact --seat-material hard.csv -i f.csv -o o.csv
 # numbers are plain decimals: what strtod takes beyond them is refused
 for v in 0x10 inf nan 1e infinity 0x1p3 -inf 1e- --1 1.2.3 . 1,5 '"1 "'; do
     n=$(setcol segment mass_kg "$v" s.csv bad.csv)
