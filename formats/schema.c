@@ -353,12 +353,13 @@ int fmt_schema_write(struct fmt_writer *wr, const struct fmt_schema *s,
         switch (f->type) {
         case FMT_DBL: {
             double v = *(const double *)p;
-            /* the one number writer of the stages' records: never inf, and
-             * NaN (written as an empty field) only where a value is optional */
-            if (isinf(v) || (isnan(v) && f->required))
+            /* the one number writer of the stages' records: never an
+             * infinity (NaN is a missing value, written as an empty field,
+             * which a reader of a required column refuses) */
+            if (isinf(v))
                 return err_set(e, ERR_INTERNAL, "internal error: %s column "
                                "'%s' would be written as %s", s->kind,
-                               f->name, isnan(v) ? "nan" : "inf");
+                               f->name, v > 0 ? "inf" : "-inf");
             vals[n] = fmt_dtoa(v, num[n]);
             break;
         }

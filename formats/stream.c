@@ -243,7 +243,7 @@ static int check_case(struct fmt_reader *rd, const struct fmt_record *rec,
     if (strcmp(rec->kind, "case") == 0) {
         const char *id = fmt_record_str(rec, "id");
         if (id == NULL)
-            return case_fail(rd, rec, e, ERR_DATA, "case record without an id");
+            return 0; /* not a case to group by; the stages refuse it */
         int added = fmt_id_set_add(&rd->seen, id);
         char *copy = added < 0 ? NULL : xstrdup(id);
         if (copy == NULL)
@@ -321,12 +321,15 @@ int fmt_record_double(const struct fmt_record *rec, const char *name,
     char *end;
     errno = 0;
     double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !fmt_decimal_syntax(s, 0))
-        return field_err(rec, e, "column '%s': '%s' is not a number",
-                         name, s);
+    if (end == s || *end != '\0')
+        return field_err(rec, e, "column '%s': '%s' is not a number", name,
+                         s);
     if (!isfinite(v))
         return field_err(rec, e, "column '%s': '%s' is not a finite number",
                          name, s);
+    if (!fmt_decimal_syntax(s, 0)) /* hex: 0x10, 0x1p3 */
+        return field_err(rec, e, "column '%s': '%s' is not a number", name,
+                         s);
     if (errno == ERANGE && fabs(v) > 1.0)
         return field_err(rec, e, "column '%s': '%s' is out of range", name,
                          s);

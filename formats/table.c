@@ -228,12 +228,15 @@ int fmt_table_num(const struct fmt_table *t, size_t row, int col, double lo,
         char *end;
         errno = 0;
         double v = strtod(s, &end);
-        if (end == s || *end != '\0' || !fmt_decimal_syntax(s, 0))
+        if (end == s || *end != '\0')
             rc = err_set(e, ERR_DATA,
                          "column '%s': '%s' is not a number", name, s);
         else if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1))
             rc = err_set(e, ERR_DATA, "column '%s': '%s' is not finite",
                          name, s);
+        else if (!fmt_decimal_syntax(s, 0)) /* hex: 0x10, 0x1p3 */
+            rc = err_set(e, ERR_DATA,
+                         "column '%s': '%s' is not a number", name, s);
         else if (!(v >= lo && v <= hi))
             rc = err_set(e, ERR_DATA,
                          "column '%s': %s is outside [%g, %g]", name, s, lo,

@@ -5,11 +5,15 @@
 # RC, stderr matches the grep -E PATTERN, and OUTFILE ("-" for none) does
 # not exist.  A failed assertion prints why and counts in $fails.
 fails=0
+# A sanitizer build reserves terabytes of address space: no limit there.
+vlimit=1000000
+ldd "$(command -v seat-forces)" 2>/dev/null | grep -q 'lib[at]san' &&
+    vlimit=unlimited
 expect() {
     want=$1 pat=$2 outf=$3
     shift 3
     [ "$outf" = - ] || rm -f "$outf"
-    ( ulimit -v 1000000; exec "$@" ) >out.txt 2>err.txt </dev/null
+    ( ulimit -v $vlimit; exec "$@" ) >out.txt 2>err.txt </dev/null
     st=$?
     if [ "$st" != "$want" ]; then
         echo "FAIL: $*: status $st, want $want"; sed 's/^/    /' err.txt

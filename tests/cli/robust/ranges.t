@@ -62,7 +62,7 @@ expect 65 "^seat-contact: hard.csv:2: material 'hard': E\(P\) is 1e\+300 Pa" \
 for v in 0x10 inf nan 1e infinity 0x1p3 -inf 1e- --1 1.2.3 . 1,5 '"1 "'; do
     n=$(setcol segment mass_kg "$v" s.csv bad.csv)
     t=$(printf '%s' "$v" | sed 's/^"//; s/"$//; s/,.*//')
-    expect 65 "^seat-forces: bad.csv:$n: (column 'mass_kg': '$t' is not a number|record of kind 'segment' has)" \
+    expect 65 "^seat-forces: bad.csv:$n: (column 'mass_kg': '$t' is not a (finite )?number|record of kind 'segment' has)" \
         o.csv seat-forces -i bad.csv -o o.csv
 done
 # a quoted blank is part of the field and refused; blanks around an
