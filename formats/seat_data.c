@@ -64,6 +64,29 @@ static int seat_param(const struct fmt_table *t, size_t r, int vc,
                    "headrest_v_m, c_I_J with I + J <= 6)", key);
 }
 
+/* The backrest's depth w(u, v) over its face, sampled on a 21 x 21 grid,
+ * stays within +-10 m (the whole scene, as schema.c and pointcloud.c
+ * bound it): a coefficient that throws the surface beyond it is refused
+ * here rather than turned into an infinite contact later. */
+#define SEAT_W_MAX_M 10.0
+static int check_depth(const struct seat_surface *s, const char *path,
+                       struct err *e)
+{
+    for (int i = 0; i <= 20; i++)
+        for (int j = 0; j <= 20; j++) {
+            double u = s->width_m * (i / 20.0 - 0.5), v = s->height_m * j / 20.0;
+            double w = surf_w_m(s, u, v);
+            if (!(fabs(w) <= SEAT_W_MAX_M)) {
+                err_set(e, ERR_DATA, "the surface's depth w is %g m at u = %g "
+                        "m, v = %g m: outside +-%g m (check the c_I_J "
+                        "coefficients)", w, u, v, SEAT_W_MAX_M);
+                err_at(e, path, 0);
+                return ERR_DATA;
+            }
+        }
+    return 0;
+}
+
 int fmt_seat_load(const char *name_or_path, const char *dir,
                   struct seat_surface *out, struct err *e)
 {
@@ -101,6 +124,8 @@ int fmt_seat_load(const char *name_or_path, const char *dir,
         err_at(e, t->path, 0);
         rc = ERR_DATA;
     }
+    if (rc == 0)
+        rc = check_depth(&s, t->path, e);
     if (rc == 0 && isfinite(s.headrest_v_m) && s.headrest_v_m > s.height_m) {
         err_set(e, ERR_DATA, "headrest_v_m %g is above height_m %g",
                 s.headrest_v_m, s.height_m);

@@ -51,6 +51,10 @@ expect 65 "^seat-contact: bad.csv:$n: column 'fn_N': 1e30 is outside" o.csv \
     seat-contact -i bad.csv -o o.csv
 n=$(setcol ellipse Es_Pa 1e20 c.csv bad.csv)
 expect 65 "^seat-map: bad.csv:$n: column 'Es_Pa'" o.h5 seat-map -i bad.csv -o o.h5
+# a seat whose coefficients throw the surface beyond the scene
+{ sed '/^c_/d' "$SEAT_DATASETS/seats/economy.csv"; echo 'c_0_1,1e300'; } > wild.csv
+expect 65 "^seat-contact: \./wild.csv: the surface's depth w is" o.csv \
+    seat-contact --seat ./wild.csv -i f.csv -o o.csv
 # stress-strain data and moduli: within 1 GPa and 1 TPa
 awk 'BEGIN { print "strain,stress_Pa"; for (i = 0; i <= 20; i++) printf "%.2f,%g\n", 0.02 * i, i == 7 ? 1e300 : 1e4 * i }' > ss.csv
 expect 65 "^seat-material: ss.csv:9: column 'stress_Pa': 1e\+300 is above 1 GPa" \
