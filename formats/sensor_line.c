@@ -57,8 +57,8 @@ int sns_lines_next(struct sns_lines *l, struct err *e)
         return l->eof ? 0 : 1;
     }
     off_t at = ftello(l->in);
-    ssize_t n = getline(&l->buf, &l->cap, l->in);
-    if (n < 0) {
+    long n = fmt_read_line(l->in, &l->buf, &l->cap, FMT_LINE_MAX);
+    if (n == FMT_LINE_EOF) {
         if (ferror(l->in)) {
             err_set(e, ERR_IO, "read error");
             err_at(e, l->name, l->no);
@@ -70,7 +70,9 @@ int sns_lines_next(struct sns_lines *l, struct err *e)
     }
     l->no++;
     l->off = at;
-    if ((size_t)n > FMT_LINE_MAX) {
+    if (n == FMT_LINE_NOMEM)
+        return err_set(e, ERR_NOMEM, "out of memory");
+    if (n == FMT_LINE_LONG) {
         sns_fail(l, e, "line longer than %d bytes", FMT_LINE_MAX);
         return -1;
     }
@@ -167,12 +169,23 @@ int sns_number(struct sns_lines *l, const char *text, const char *what,
 {
     if (is_blank_text(text))
         return sns_fail(l, e, "%s: empty cell, expected a number", what);
-    char *end;
+    while (*text == ' ' || *text == '\t')
+        text++;
+    char *end, digits[64];
     errno = 0;
     double v = strtod(text, &end);
+    size_t n = (size_t)(end - text);
+    /* decimal only, as in records: no hex, inf, nan (csvline.h) */
+    int decimal = n < sizeof digits;
+    if (decimal) {
+        memcpy(digits, text, n);
+        digits[n] = '\0';
+        decimal = fmt_decimal_syntax(digits, 0);
+    }
     while (*end == ' ' || *end == '\t')
         end++;
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v) ||
+        !decimal)
         return sns_fail(l, e, "%s: '%.40s' is not a number", what, text);
     *out = v;
     return 0;

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "input.h"
 #include "sensor_archive.h"
 #include "units.h"
 
@@ -171,6 +172,31 @@ static int index_add(struct sns_source *s, off_t off, long line, long number,
     return 0;
 }
 
+/* The largest raw cell magnitude a frame may hold: 1e9 in any unit a mat
+ * reports (Pa, kPa, mmHg, psi, raw counts) is beyond any pressure a seated
+ * body makes (1 GPa in Pa crushes steel) and keeps sums of squares over a
+ * million cells far from overflow, so no statistic comes out infinite. */
+#define SNS_CELL_MAX 1e9
+
+/* Refuse a frame with a cell outside [-SNS_CELL_MAX, SNS_CELL_MAX] (NaN is a
+ * missing cell and passes). */
+static int check_cells(const struct sns_source *s, struct err *e)
+{
+    for (int k = 0; k < s->n_pads; k++) {
+        const struct sns_frame *f = &s->pad[k];
+        for (size_t i = 0; f->cells != NULL && i < f->rows * f->cols; i++)
+            if (fabs(f->cells[i]) > SNS_CELL_MAX) {
+                err_set(e, ERR_DATA, "frame %ld, pad %d, row %zu, column "
+                        "%zu: cell %g is outside [-%g, %g]", f->frame,
+                        k + 1, i / f->cols + 1, i % f->cols + 1,
+                        f->cells[i], SNS_CELL_MAX, SNS_CELL_MAX);
+                err_at(e, s->l.name, f->line);
+                return ERR_DATA;
+            }
+    }
+    return 0;
+}
+
 /* Scan the file once: header, then every block, noting where each starts. */
 static int scan(struct sns_source *s, struct err *e)
 {
@@ -185,6 +211,8 @@ static int scan(struct sns_source *s, struct err *e)
             return e->code ? (int)e->code : ERR_DATA;
         if (got == 0)
             break;
+        if ((rc = check_cells(s, e)) != 0)
+            return rc;
         if (pads < 0)
             pads = s->n_pads;
         else if (s->n_pads != pads) {
@@ -262,15 +290,14 @@ int sns_open_stream(struct sns_source **out, FILE *f, const char *name,
 int sns_open(struct sns_source **out, const char *path,
              const struct sns_options *o, struct err *e)
 {
+    if (path == NULL || strcmp(path, "-") == 0)
+        return err_set(e, ERR_USAGE, "a sensor file must be a file, not stdin");
     if ((o && o->format == SNS_ARCHIVE) ||
-        ((!o || o->format == SNS_AUTO) && sns_is_hdf5(path)))
+        ((!o || o->format == SNS_AUTO) && fmt_input_is_hdf5(path) == 1))
         return sns_archive_source(out, path, o, e);
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        err_set(e, ERR_NOINPUT, "cannot open sensor file %s: %s", path,
-                strerror(errno));
-        return ERR_NOINPUT;
-    }
+    FILE *f = fmt_input_open(path, e);
+    if (f == NULL)
+        return e ? (int)e->code : ERR_NOINPUT;
     struct sns_source *s = NULL;
     int rc = sns_open_stream(&s, f, path, o, e);
     if (rc != 0) {

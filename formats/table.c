@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "csvline.h"
+#include "input.h"
 
 static char *dup_str(const char *s)
 {
@@ -162,10 +163,11 @@ static int load_stream(FILE *f, const char *name, struct fmt_table **out,
 
 int fmt_table_load(const char *path, struct fmt_table **out, struct err *e)
 {
-    FILE *f = fopen(path, "r");
+    if (path == NULL || strcmp(path, "-") == 0)
+        return err_set(e, ERR_USAGE, "a table must be a file, not stdin");
+    FILE *f = fmt_input_open(path, e);
     if (f == NULL)
-        return err_set(e, ERR_NOINPUT, "cannot open %s: %s", path,
-                       strerror(errno));
+        return e ? (int)e->code : ERR_NOINPUT;
     int rc = load_stream(f, path, out, e);
     fclose(f);
     return rc;
@@ -227,11 +229,14 @@ int fmt_table_num(const struct fmt_table *t, size_t row, int col, double lo,
         errno = 0;
         double v = strtod(s, &end);
         if (end == s || *end != '\0')
-            rc = err_set(e, ERR_DATA, "column '%s': '%s' is not a number",
-                         name, s);
+            rc = err_set(e, ERR_DATA,
+                         "column '%s': '%s' is not a number", name, s);
         else if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1))
             rc = err_set(e, ERR_DATA, "column '%s': '%s' is not finite",
                          name, s);
+        else if (!fmt_decimal_syntax(s, 0)) /* hex: 0x10, 0x1p3 */
+            rc = err_set(e, ERR_DATA,
+                         "column '%s': '%s' is not a number", name, s);
         else if (!(v >= lo && v <= hi))
             rc = err_set(e, ERR_DATA,
                          "column '%s': %s is outside [%g, %g]", name, s, lo,

@@ -124,6 +124,10 @@ static int one_case(struct contact_run *r, const struct fmt_group *g,
         return refuse(r, wr, c.id, &ce, e);
     }
     rc = seat_get(r, c.seat, &s, &ce);
+    if (rc != 0 && r->seat != NULL) {
+        *e = ce; /* --seat names one file for every case: fatal */
+        return rc;
+    }
     if (rc == 0)
         rc = cnt_solve(&r->p, &c, s, seg, frc, el, &n, &ce);
     if (rc == ERR_NOMEM || rc == ERR_INTERNAL || rc == ERR_IO)
@@ -149,8 +153,8 @@ int contact_run_stream(struct contact_run *r, struct fmt_reader *rd,
     fmt_group_init(&g);
     while ((got = fmt_group_next(rd, wr, &g, e)) == 1) {
         if ((rc = one_case(r, &g, wr, e)) != 0) {
-            if (e->line == 0 && g.n > 0)
-                e->line = g.recs[0]->line;
+            if (e->file[0] == '\0' && e->line == 0 && g.n > 0)
+                e->line = g.recs[0]->line; /* an error of this stream's */
             err_at(e, fmt_reader_name(rd), e->line);
             break;
         }
