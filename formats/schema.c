@@ -310,6 +310,26 @@ static int read_field(const struct fmt_record *rec, const struct fmt_field *f,
     return err_set(e, ERR_INTERNAL, "bad schema field type");
 }
 
+int fmt_schema_check(const struct fmt_record *rec, struct err *e)
+{
+    const struct fmt_schema *s =
+        rec->is_comment ? NULL : fmt_schema_find(rec->kind);
+    if (s == NULL)
+        return 0;
+    for (size_t i = 0; i < s->n_fields; i++) {
+        const struct fmt_field *f = &s->fields[i];
+        double v;
+        if (f->type != FMT_DBL && f->type != FMT_INT)
+            continue;
+        int rc = fmt_record_double(rec, f->name, 0, &v, e);
+        if (rc == 0)
+            rc = check_range(rec, rec->kind, f->name, v, e);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
+}
+
 int fmt_schema_read(const struct fmt_record *rec, const struct fmt_schema *s,
                     void *out, struct err *e)
 {

@@ -37,6 +37,13 @@ extern const struct fmt_schema fmt_segment_schema;
 extern const struct fmt_schema fmt_force_schema;
 extern const struct fmt_schema fmt_ellipse_schema;
 
+/* 0 if every number column of rec's kind (case, segment, force, ellipse)
+ * that rec holds is a decimal number inside its physical range (an empty
+ * value passes); else ERR_DATA naming the column and rec's line.  What a
+ * program passes through unread is checked with it (fmt_group_write), so
+ * no stage passes on a number it would refuse to read. */
+int fmt_schema_check(const struct fmt_record *rec, struct err *e);
+
 /* Decode rec into *out by schema (columns by name).  Required columns that
  * are missing or malformed are data errors with the record's line; optional
  * ones default to NaN / 0 / "". */

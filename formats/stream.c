@@ -4,6 +4,8 @@
  * groups. */
 #include "stream.h"
 
+#include "schema.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -785,6 +787,11 @@ size_t fmt_group_count(const struct fmt_group *g, const char *kind)
 int fmt_group_write(struct fmt_writer *wr, const struct fmt_group *g,
                     struct err *e)
 {
+    for (size_t i = 0; i < g->n; i++)
+        if (fmt_schema_check(g->recs[i], e) != 0) {
+            err_at(e, g->source, g->recs[i]->line);
+            return ERR_DATA;
+        }
     for (size_t i = 0; i < g->n; i++)
         if (fmt_writer_record(wr, g->recs[i], e) != 0)
             return e ? e->code : ERR_IO;

@@ -68,12 +68,15 @@ static int one_group(struct forces_run *r, const struct fmt_group *g,
         err_at(e, src, crec->line);
         return rc;
     }
-    if ((rc = fmt_group_write(wr, g, e)) != 0)
-        return rc;
-    r->n_cases++;
+    /* read every segment before passing the group on: a record refused
+     * as malformed (a fatal error) is never written */
     rc = gather(g, src, s, &n_seg, &ce, e);
     if (rc > 0)
         return rc;
+    int rc_write = fmt_group_write(wr, g, e);
+    if (rc_write != 0)
+        return rc_write;
+    r->n_cases++;
     if (rc == 0 && n_seg == 0) {
         if (fmt_group_find(g, "error") != NULL)
             return 0; /* refused upstream: already reported */

@@ -78,8 +78,8 @@ static void test_range(void)
 
 int main(void)
 {
-    test_parse();
-    test_format();
-    test_range();
+    RUN(test_parse());
+    RUN(test_format());
+    RUN(test_range());
     return check_done();
 }

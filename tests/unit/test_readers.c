@@ -123,9 +123,9 @@ static void stream_checks_case_columns(void)
 
 int main(void)
 {
-    line_reader_stops_at_its_limit();
-    decimal_syntax_is_plain();
-    id_set_finds_repeats();
-    stream_checks_case_columns();
+    RUN(line_reader_stops_at_its_limit());
+    RUN(decimal_syntax_is_plain());
+    RUN(id_set_finds_repeats());
+    RUN(stream_checks_case_columns());
     return check_done();
 }

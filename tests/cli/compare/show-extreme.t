@@ -1,4 +1,5 @@
-# Issue 18 item 4: seat-compare --show with a frame holding 1e308, -1e308,
+# Issue 18 item 4: seat-compare --show with a frame holding 1e9, -1e9 (the
+# reader's limits; 1e308 is refused),
 # a constant and an all-zero frame: no crash, and the measured map's shades
 # follow from the definition (compare_show.c, see frames/extreme-values.t).
 seat-segment | seat-forces | seat-contact > stream.csv || exit 1
@@ -11,12 +12,18 @@ show() { # FILE EXPECTED-MEASURED-ROWS...
     want=$(printf '|%s|\n' "$@")
     [ "$got" = "$want" ] || { echo "$f: measured map"; cat err; echo "want"; echo "$want"; fail=1; }
 }
-printf '1,2\n3,1e308\n' > huge.csv
+printf '1,2\n3,1e9\n' > huge.csv
 show huge.csv '::' ':@'
-printf '1,2\n3,-1e308\n' > negative.csv
+printf '1,2\n3,-1e9\n' > negative.csv
 show negative.csv '=#' '@.'
 printf '5,5\n5,5\n' > constant.csv
 show constant.csv '@@' '@@'
 printf '0,0\n0,0\n' > zero.csv
 show zero.csv '..' '..'
+# Beyond a reader's physical range (|cell| <= 1e9 in the file's units) a
+# cell is refused with its place, never drawn or summed.
+printf '1,2\n3,1e308\n' > beyond.csv
+seat-compare --pitch 0.01 --show stream.csv --sensor beyond.csv >out 2>err; st=$?
+[ $st -eq 65 ] || { echo "beyond.csv: exit $st, want 65"; fail=1; }
+grep -q 'beyond.csv:.*cell 1e+308 is outside' err || { echo "beyond.csv: message"; cat err; fail=1; }
 exit $fail
