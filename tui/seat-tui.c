@@ -278,14 +278,17 @@ int main(int argc, char **argv)
         return cli_report(&e);
     set_case(&o, &t);
 
-    /* a sensor that cannot be read is shown on the screen, not fatal */
+    /* a sensor that cannot be read is shown on the screen, not fatal; in
+     * --dump and --bench the screen is printed all the same, and the exit
+     * status says the sensor failed */
     o.sensor.roi_v0_m = t.roi.v0_m;
     o.sensor.roi_v1_m = t.roi.v1_m;
     o.sensor.backrest_h_m = seat.height_m;
     tui_sensor_open(&t.sensor, &o.sensor,
                     cli_dataset_path("sensors/sensomative-backrest.csv",
                                      layout, sizeof layout));
-    if (o.sensor.path && !t.sensor.ok && (o.dump || o.bench))
+    int sensor_failed = o.sensor.path && !t.sensor.ok && (o.dump || o.bench);
+    if (sensor_failed)
         cli_warn("sensor: %s", t.sensor.msg);
 
     if (o.dump)
@@ -301,5 +304,6 @@ int main(int argc, char **argv)
     }
     if (rc != 0)
         return cli_report(&e);
-    return cli_close_stdout();
+    rc = cli_close_stdout();
+    return rc == 0 && sensor_failed ? err_status(t.sensor.code) : rc;
 }

@@ -169,6 +169,7 @@ void tui_sensor_open(struct tui_sensor *s, const struct tui_sensor_opts *o,
             snprintf(s->msg, sizeof s->msg, "%s: %s", e.file, e.msg);
         else
             snprintf(s->msg, sizeof s->msg, "%s", e.msg);
+        s->code = e.code ? e.code : ERR_DATA;
         release(s);
         return;
     }

@@ -32,6 +32,7 @@ struct tui_sensor {
     const char *path;     /* NULL: no sensor asked for */
     int ok;
     char msg[800];
+    enum err_code code;   /* why it is not ok (ERR_NOINPUT, ERR_DATA, ...) */
     struct sns_source *src;
     struct sns_layout *layout;
     struct sns_place place;

@@ -30,7 +30,10 @@ got_g=$(sed -n 's/.* gain \([0-9.e+-]*\) raw\/kPa.*/\1/p' s500)
     { echo "seat-tui: r $got_r gain $got_g; seat-compare: $want"; exit 1; }
 
 # a frame number the file does not have is reported on the screen
-seat-tui --dump --sensor "$f" --frame 999999 > s2 2> err2
+# (printed on the screen all the same, and the exit status says so: 64,
+# a frame the options asked for that the file does not have)
+seat-tui --dump --sensor "$f" --frame 999999 > s2 2> err2; st=$?
+[ $st -eq 64 ] || { echo "bad frame: exit $st, want 64"; exit 1; }
 grep -q 'no frame numbered 999999' s2 || { echo "bad frame not on screen"; cat s2; exit 1; }
 grep -q 'no frame numbered 999999' err2 || { echo "bad frame not on stderr"; exit 1; }
 exit 0
