@@ -1,8 +1,9 @@
 /* sensor_archive.c - recorded frames read back from an archive's /sensor
  * (sensor_archive.h).  Layout (archive_maps.c):
  *   /sensor/NAME         attributes source, pad
- *   /sensor/NAME/frames  float32 [frame, row, col]; attributes units,
- *                        u0_m du_m v0_m dv_m
+ *   /sensor/NAME/frames  float32 [frame, row, col]; attributes units
+ *                        (UDUNITS), sensor_units (as the file named it;
+ *                        format_version 1: units), u0_m du_m v0_m dv_m
  *   /sensor/NAME/frame   int64, the frame number of each
  * Sets are listed in the order they were created. */
 #include "sensor_archive.h"
@@ -15,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "archive.h"
 #include "archive_int.h"
 #include "sensor_int.h"
 #include "vds_check.h"
@@ -110,7 +112,11 @@ static int read_grid(hid_t d, struct sns_archive_set *s)
     ar_attr_get_dbl(d, "v0_m", &s->v0_m);
     ar_attr_get_dbl(d, "du_m", &s->du_m);
     ar_attr_get_dbl(d, "dv_m", &s->dv_m);
-    return (s->units = attr_text(d, "units")) ? 0 : -1;
+    /* the unit as the file named it: sensor_units (format_version 2, where
+     * units is the UDUNITS spelling, "counts" for raw), else units (1) */
+    const char *unit_attr = H5Aexists(d, "sensor_units") > 0 ? "sensor_units"
+                                                             : "units";
+    return (s->units = attr_text(d, unit_attr)) ? 0 : -1;
 }
 
 static void set_free(struct sns_archive_set *s)
@@ -219,7 +225,7 @@ static int load_sets(struct sns_archive *a, struct err *e)
 int sns_archive_open(struct sns_archive **out, const char *path,
                      struct err *e)
 {
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    fmt_hdf5_init(); /* before any other HDF5 call */
     FILE *probe = fopen(path, "rb");
     if (probe == NULL) {
         err_set(e, ERR_NOINPUT, "cannot open: %s", strerror(errno));

@@ -432,6 +432,142 @@ static int same_shape(hid_t d, int rank, const hsize_t *dims)
     return 0;
 }
 
+/* The attributes of a dataset that do not go along: a dimension scale's
+ * own (H5DSset_scale makes them again) and a text column's checksums (its
+ * rows differ from any one shard's: text_crc_attrs makes them again). */
+static const char *const *own_attrs(hid_t dset)
+{
+    static const char *const scale[] = {"CLASS", "NAME", "text_crc32",
+                                        "text_crc32_rows", NULL};
+    return H5DSis_scale(dset) > 0 ? scale : scale + 2;
+}
+
+/* The running CRC-32 of the merged text, block by block. */
+struct text_sum {
+    uint32_t *crc;
+    size_t n_crc;
+    hsize_t row; /* merged rows summed */
+};
+
+static void text_sum_put(struct text_sum *m, const char *t)
+{
+    if (m->row % AR_CRC_ROWS == 0)
+        m->crc[m->n_crc++] = (uint32_t)crc32(0L, Z_NULL, 0);
+    m->crc[m->n_crc - 1] = (uint32_t)crc32(
+        m->crc[m->n_crc - 1], (const Bytef *)t, (uInt)strlen(t) + 1);
+    m->row++;
+}
+
+static int read_long_attr(hid_t loc, const char *name, long *value)
+{
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    int rc = a >= 0 && H5Aread(a, H5T_NATIVE_LONG, value) >= 0 ? 0 : -1;
+    if (a >= 0)
+        H5Aclose(a);
+    return rc;
+}
+
+/* A shard's text column path into m, block by block, each block checked
+ * against the shard's own text_crc32 when it has one: 0, or -1 (*damaged
+ * set when a checksum did not match). */
+static int text_sum_shard(struct text_sum *m, hid_t f, const char *path,
+                          hsize_t rows, hid_t mt, char **text, int *damaged)
+{
+    hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
+    hid_t fs = d < 0 ? -1 : H5Dget_space(d);
+    uint32_t *own = NULL;
+    hsize_t n_own = 0;
+    if (d >= 0 && H5Aexists(d, "text_crc32") > 0) {
+        hid_t a = H5Aopen(d, "text_crc32", H5P_DEFAULT);
+        hid_t as = a < 0 ? -1 : H5Aget_space(a);
+        hssize_t n = as < 0 ? -1 : H5Sget_simple_extent_npoints(as);
+        long block = 0;
+        if (n >= 0 && (own = malloc(((size_t)n + 1) * sizeof *own)) &&
+            H5Aread(a, H5T_NATIVE_UINT32, own) >= 0 &&
+            read_long_attr(d, "text_crc32_rows", &block) == 0 &&
+            block == AR_CRC_ROWS)
+            n_own = (hsize_t)n;
+        else
+            *damaged = 1;
+        if (as >= 0)
+            H5Sclose(as);
+        if (a >= 0)
+            H5Aclose(a);
+    }
+    int rc = fs < 0 || *damaged ? -1 : 0;
+    for (hsize_t start = 0; rc == 0 && start < rows; start += AR_CRC_ROWS) {
+        hsize_t n = rows - start < AR_CRC_ROWS ? rows - start : AR_CRC_ROWS;
+        hid_t ms = H5Screate_simple(1, &n, NULL);
+        if (ms < 0 || H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, NULL,
+                                          &n, NULL) < 0 ||
+            H5Dread(d, mt, ms, fs, H5P_DEFAULT, text) < 0) {
+            rc = -1;
+        } else {
+            uLong sum = crc32(0L, Z_NULL, 0);
+            for (hsize_t i = 0; i < n; i++) {
+                const char *t = text[i] ? text[i] : "";
+                sum = crc32(sum, (const Bytef *)t, (uInt)strlen(t) + 1);
+                text_sum_put(m, t);
+            }
+            hsize_t b = start / AR_CRC_ROWS;
+            if (own && (b >= n_own || own[b] != (uint32_t)sum))
+                rc = -1, *damaged = 1;
+            H5Dvlen_reclaim(mt, ms, H5P_DEFAULT, text);
+        }
+        if (ms >= 0)
+            H5Sclose(ms);
+    }
+    free(own);
+    if (fs >= 0)
+        H5Sclose(fs);
+    if (d >= 0)
+        H5Dclose(d);
+    return rc;
+}
+
+/* Virtual text dataset d of total rows gets the text_crc32 of the archive
+ * writer (archive_int.h: every AR_CRC_ROWS rows' strings, each with its
+ * NUL; a missing string is "") over the shards' text as merged (read from
+ * the shards themselves, each checked against its own text_crc32), so
+ * later damage to a shard is caught on reading the merge. */
+static int text_crc_attrs(struct vds *v, const struct vobj *o, hid_t d,
+                          hsize_t total)
+{
+    hsize_t n_crc = (total + AR_CRC_ROWS - 1) / AR_CRC_ROWS;
+    struct text_sum m = {malloc((n_crc ? n_crc : 1) * sizeof *m.crc), 0, 0};
+    char **text = malloc(AR_CRC_ROWS * sizeof *text);
+    hid_t mt = H5Tcopy(H5T_C_S1);
+    int damaged = 0;
+    int rc = m.crc && text && mt >= 0 &&
+             H5Tset_size(mt, H5T_VARIABLE) >= 0 &&
+             H5Tset_cset(mt, H5T_CSET_UTF8) >= 0 ? 0 : -1;
+    for (size_t i = 0; rc == 0 && i < v->n; i++) {
+        if (o->rows[i] != ABSENT) {
+            rc = text_sum_shard(&m, v->in[i], o->path, o->rows[i], mt, text,
+                                &damaged);
+            if (damaged) {
+                err_set(v->e, ERR_DATA, "merge --virtual: %.300s: %.300s: "
+                        "checksum mismatch: the shard is damaged",
+                        v->sh[i].path, o->path);
+                break;
+            }
+        } else {
+            for (hsize_t r = group_rows(v, o->parent, i); r > 0; r--)
+                text_sum_put(&m, "");
+        }
+    }
+    if (rc == 0 && m.row != total)
+        rc = fail(v, o->path, "the shards' rows do not add up");
+    else if (rc == 0)
+        rc = ar_attr_u32v(d, "text_crc32", m.n_crc, m.crc) ||
+             ar_attr_long(d, "text_crc32_rows", AR_CRC_ROWS) ? -1 : 0;
+    if (mt >= 0)
+        H5Tclose(mt);
+    free(text);
+    free(m.crc);
+    return rc;
+}
+
 /* A dataset of the shards' rows one after the other (or, for /sensor,
  * the first holder's alone). */
 static int make_virtual(struct vds *v, const struct vobj *o, long first)
@@ -504,8 +640,11 @@ static int make_virtual(struct vds *v, const struct vobj *o, long first)
     H5Sselect_all(vs);
     hid_t out = rc ? -1 : H5Dcreate2(v->out, o->path, t, vs, H5P_DEFAULT,
                                      dcpl, H5P_DEFAULT);
-    if (rc == 0 && (out < 0 || copy_attrs(src, out, scale_attrs(src)) != 0))
+    if (rc == 0 && (out < 0 || copy_attrs(src, out, own_attrs(src)) != 0))
         rc = fail_io(v, o->path, "cannot create it");
+    if (rc == 0 && !only_first && H5Tis_variable_str(t) > 0 &&
+        text_crc_attrs(v, o, out, total) != 0)
+        rc = fail_io(v, o->path, "cannot read the shards' text");
     if (out >= 0)
         H5Dclose(out);
     H5Sclose(vs);
