@@ -689,6 +689,40 @@ static int make_group(struct vds *v, const struct vobj *o, long first)
     return rc ? fail_io(v, o->path, "cannot create the group") : 0;
 }
 
+/* A netCDF dimension without values (archive_dims.c): its NAME starts so. */
+static int is_bare_dim(hid_t d)
+{
+    static const char mark[] = "This is a netCDF dimension but not a netCDF "
+                               "variable.";
+    char name[128] = "";
+    return H5DSis_scale(d) > 0 &&
+           H5DSget_scale_name(d, name, sizeof name) > 0 &&
+           strncmp(name, mark, sizeof mark - 1) == 0;
+}
+
+/* A fixed-size dataset: the first shard's copied, or a dimension without
+ * values (/records/KIND/KIND) made again as long as the merged rows. */
+static int fixed_dataset(struct vds *v, const struct vobj *o, long first)
+{
+    hid_t s = H5Dopen2(v->in[first], o->path, H5P_DEFAULT);
+    int bare = s >= 0 && is_bare_dim(s);
+    if (s >= 0)
+        H5Dclose(s);
+    if (!bare)
+        return copy_dataset(v, o, first);
+    hsize_t total = 0;
+    for (size_t i = 0; i < v->n; i++)
+        total += group_rows(v, o->parent, i);
+    hid_t g = H5Gopen2(v->out, o->parent, H5P_DEFAULT);
+    const char *name = strrchr(o->path, '/') + 1;
+    hid_t d = g < 0 ? -1 : ar_dim_create(g, name, total);
+    if (d >= 0)
+        H5Dclose(d);
+    if (g >= 0)
+        H5Gclose(g);
+    return d < 0 ? fail_io(v, o->path, "cannot create the dimension") : 0;
+}
+
 /* --- /records/_headers and _order ---------------------------------------- */
 
 static char **dataset_strings(hid_t f, const char *path, size_t *n)
@@ -881,7 +915,8 @@ static int attach_scales(struct vds *v)
             hid_t src = H5Dopen2(v->in[first], o->path, H5P_DEFAULT);
             hid_t dst = H5Dopen2(v->out, o->path, H5P_DEFAULT);
             int bad = src < 0 || dst < 0;
-            if (!bad && pass == 0 && H5DSis_scale(src) > 0) {
+            if (!bad && pass == 0 && H5DSis_scale(src) > 0 &&
+                H5DSis_scale(dst) <= 0) { /* bare dimensions are made */
                 char name[256] = "";
                 H5DSget_scale_name(src, name, sizeof name);
                 bad = H5DSset_scale(dst, name[0] ? name : NULL) < 0;
@@ -1010,7 +1045,7 @@ static int build(struct vds *v, unsigned **map)
         else if (o->unlimited)
             rc = make_virtual(v, o, first);
         else
-            rc = copy_dataset(v, o, first);
+            rc = fixed_dataset(v, o, first);
     }
     fmt_strings_free(all, n_all);
     return rc;

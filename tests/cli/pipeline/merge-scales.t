@@ -1,7 +1,8 @@
-# Dimension scales and attributes go along into a virtual merge: shards
-# given (with h5py) a `v` coordinate scale on /maps/pressure's dimension 1,
-# a `case` scale on dimension 0 and a _FillValue-style attribute read back
-# from the merge with the same scales attached and the same values.
+# Dimension scales and attributes go along into a virtual merge: the
+# shards' `v` coordinate scale on /maps/pressure's dimension 1 and `case`
+# scale on dimension 0 (the archive's own since format_version 2), and an
+# attribute given with h5py, read back from the merge with the same scales
+# attached and the same values.
 . "$CASE_DIR/lib.inc"
 need seat-pipeline
 py=
@@ -11,19 +12,14 @@ done
 [ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
 S='--recline 90:180:10'
 for k in 1 2; do seat-pipeline $S --shard $k/2 -o s$k.h5 || fail "shard $k"; done
-"$py" - <<'PY' || fail "cannot add scales with h5py"
+"$py" - <<'PY' || fail "cannot add an attribute with h5py"
 import h5py, numpy
 for name in ("s1.h5", "s2.h5"):
     f = h5py.File(name, "r+")
     p = f["maps/pressure"]
-    nv = p.shape[1]
-    v = f.create_dataset("maps/v", data=numpy.arange(nv) * 0.005 + 0.0025)
-    v.attrs["units"] = "m"
-    v.make_scale("v")
-    p.dims[1].attach_scale(v)
-    c = f["maps/case"]
-    c.make_scale("case")
-    p.dims[0].attach_scale(c)
+    # format_version 2 archives carry the scales themselves (archive_dims.c)
+    assert [d.name for d in p.dims[1].values()] == ["/maps/v"]
+    assert [d.name for d in p.dims[0].values()] == ["/maps/case"]
     p.attrs["note"] = numpy.float32(-1.5)
     f.close()
 PY
