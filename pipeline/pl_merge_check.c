@@ -16,6 +16,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "archive.h"
 #include "archive_int.h"
 #include "cli.h"
 
@@ -402,7 +403,7 @@ int pl_merge_check(struct pl_shard *sh, size_t n, struct err *e)
     char *buf = malloc(KEY_BYTES);
     if (buf == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    fmt_hdf5_init(); /* before any other HDF5 call (archive.h) */
     int rc = 0;
     for (size_t i = 0; i < n && rc == 0; i++)
         rc = read_info(&sh[i], buf, e);

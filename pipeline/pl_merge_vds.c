@@ -705,7 +705,10 @@ static int is_bare_dim(hid_t d)
 static int fixed_dataset(struct vds *v, const struct vobj *o, long first)
 {
     hid_t s = H5Dopen2(v->in[first], o->path, H5P_DEFAULT);
-    int bare = s >= 0 && is_bare_dim(s);
+    /* the records' row dimensions; /sensor's (v, u of a discrete mat)
+     * are the first shard's */
+    int bare = s >= 0 && strncmp(o->path, "/records/", 9) == 0 &&
+               is_bare_dim(s);
     if (s >= 0)
         H5Dclose(s);
     if (!bare)
@@ -959,12 +962,37 @@ static int crc_file(const char *path, unsigned *out)
     return bad ? -1 : 0;
 }
 
+/* history (CF): the first shard's, then this merge's line, as the
+ * archive writer has it (archive.c). */
+static int merged_history(struct vds *v, const char *created,
+                          const char *command_line)
+{
+    enum { HISTORY_MAX = 70000 };
+    char *was = malloc(HISTORY_MAX);
+    size_t n = HISTORY_MAX + strlen(command_line) + 128;
+    char *now = malloc(n);
+    int rc = -1;
+    if (was && now) {
+        if (ar_attr_get_str(v->in[0], "history", was, HISTORY_MAX) != 0)
+            was[0] = '\0';
+        size_t len = strlen(was);
+        snprintf(now, n, "%s%s%s: %s", was,
+                 len && was[len - 1] != '\n' ? "\n" : "", created,
+                 command_line);
+        rc = ar_attr_str(v->out, "history", now);
+    }
+    free(was);
+    free(now);
+    return rc;
+}
+
 static int root_attrs(struct vds *v, const struct fmt_archive_info *info)
 {
     static const char *const provenance[] = {
         "program", "program_version", "command_line", "created",
         "input_paths", "input_crc32", "shard", "shard_first_case",
-        "shard_n_cases", "sweep_n_cases", "virtual_sources", NULL};
+        "shard_n_cases", "sweep_n_cases", "virtual_sources", "history",
+        NULL};
     char created[32];
     time_t now = time(NULL);
     struct tm tm;
@@ -984,7 +1012,8 @@ static int root_attrs(struct vds *v, const struct fmt_archive_info *info)
              ar_attr_str(v->out, "created", created) ||
              ar_attr_strv(v->out, "input_paths", v->n, paths) ||
              ar_attr_strv(v->out, "virtual_sources", v->n,
-                          (const char *const *)v->rel);
+                          (const char *const *)v->rel) ||
+             merged_history(v, created, info->command_line);
     if (rc == 0 && paths) {
         hsize_t n = v->n;
         hid_t s = H5Screate_simple(1, &n, NULL);
@@ -1066,6 +1095,7 @@ int pl_merge_virtual(const char *out, const struct pl_shard *sh, size_t n,
     char *tmp = fmt_tmp_name(out);
     int rc = v.in && v.rel && map && tmp ? 0 : err_set(e, ERR_NOMEM,
                                                        "out of memory");
+    fmt_hdf5_init(); /* before any other HDF5 call (archive.h) */
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
     for (size_t i = 0; v.in && i < n; i++)

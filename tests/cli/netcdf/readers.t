@@ -44,9 +44,15 @@ seat-pipeline ingest -i sweep.csv -o ingest.h5 || fail "ingest"
 seat-pipeline --posture normal,erected --recline 100:140:20 --shard 1/2 -o s1.h5 &&
 seat-pipeline --posture normal,erected --recline 100:140:20 --shard 2/2 -o s2.h5 &&
 seat-pipeline merge -o merge.h5 s1.h5 s2.h5 || fail "merge"
+seat-pipeline merge --virtual -o vmerge.h5 s1.h5 s2.h5 || fail "merge --virtual"
+S="--recline 120,130 --sensor mat.csv --sensor-layout $lay --roi 0.08:0.2"
+seat-pipeline $S --shard 1/2 -o ss1.h5 && seat-pipeline $S --shard 2/2 -o ss2.h5 &&
+seat-pipeline merge -o smerge.h5 ss2.h5 ss1.h5 || fail "merge of --sensor shards"
+seat-pipeline merge --virtual -o svmerge.h5 ss1.h5 ss2.h5 ||
+    fail "merge --virtual of --sensor shards"
 seat-frames --layout "$lay" mat.csv | seat-pipeline ingest --no-maps -o frames.h5 ||
     fail "frames through ingest"
-all="frames convert segment forces map sweep sensor pipes ingest merge"
+all="frames convert segment forces map sweep sensor pipes ingest merge vmerge smerge svmerge"
 
 for a in $all; do
     ncdump -h $a.h5 > $a.cdl 2>&1 || { head $a.cdl; fail "ncdump -h $a.h5"; }
@@ -145,7 +151,7 @@ for a in sys.argv[1:]:
         one = ds["pressure"].sel(case=ids[-1]).values
         if one.shape != (ds.sizes["v"], ds.sizes["u"]):
             fail("%s: sel(case=...) shape %s" % (f, one.shape))
-    if a == "sensor":
+    if a in ("sensor", "smerge", "svmerge"):
         ds = xr.open_dataset(f, group="sensor/mat.csv", engine="netcdf4")
         if ds["frames"].dims != ("frame", "v", "u") or ds["frames"].attrs["units"] != "counts":
             fail("%s: sensor frames %s %s" % (f, ds["frames"].dims, ds["frames"].attrs))
