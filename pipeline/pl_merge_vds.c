@@ -16,7 +16,10 @@
  *     union is written and _order renumbered (2 bytes a record, copied);
  *   - attributes: copy_attrs, the one place attributes go along (those
  *     holding references, dimension scale lists, are rebuilt by
- *     attach_scales); the root's provenance names the merge, and
+ *     attach_scales; a text column's text_crc32 is summed again over the
+ *     merged rows by text_crc_attrs; a netCDF dimension without values,
+ *     /records/KIND/KIND, is made again as long as the merged rows by
+ *     fixed_dataset); the root's provenance and history name the merge, and
  *     `virtual_sources` lists the shard files formats/vds_check.c looks
  *     for when the archive is opened.
  * Shard files are named relative to the merged file's folder: the folder
