@@ -42,19 +42,6 @@ static int damaged(const struct sns_archive *a, const char *what,
     return ERR_DATA;
 }
 
-int sns_is_hdf5(const char *path)
-{
-    static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n',
-                                         0x1a, '\n'};
-    unsigned char head[8];
-    FILE *f = fopen(path, "rb");
-    if (f == NULL)
-        return 0;
-    size_t got = fread(head, 1, sizeof head, f);
-    fclose(f);
-    return got == sizeof head && memcmp(head, sig, sizeof sig) == 0;
-}
-
 static char *attr_text(hid_t loc, const char *name)
 {
     char buf[SA_TEXT];

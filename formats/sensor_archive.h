@@ -39,7 +39,4 @@ int sns_archive_read(struct sns_archive *a, size_t k, size_t i, float *cells,
                      struct err *e);
 void sns_archive_close(struct sns_archive *a);
 
-/* 1 if the file at path begins with the HDF5 signature. */
-int sns_is_hdf5(const char *path);
-
 #endif

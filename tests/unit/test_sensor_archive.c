@@ -14,6 +14,7 @@
 
 #include "archive.h"
 #include "check.h"
+#include "input.h"
 #include "sensor.h"
 #include "sensor_archive.h"
 
@@ -224,7 +225,8 @@ static void no_frames(void)
     }
     err_clear(&e);
     CHECK(sns_archive_open(&a, path_in("fake.h5"), &e) == ERR_DATA);
-    CHECK(sns_is_hdf5(path_in("fake.h5")) && !sns_is_hdf5(path_in("nosuch")));
+    CHECK(fmt_input_is_hdf5(path_in("fake.h5")) == 1 &&
+          fmt_input_is_hdf5(path_in("nosuch")) != 1);
 }
 
 int main(void)
@@ -234,10 +236,10 @@ int main(void)
         printf("cannot make a temporary folder\n0 passed, 1 failed\n");
         return 1;
     }
-    every_cell();
-    two_pads();
-    discrete();
-    no_frames();
+    RUN(every_cell());
+    RUN(two_pads());
+    RUN(discrete());
+    RUN(no_frames());
     const char *names[] = {"one.h5", "two.h5", "discrete.h5", "empty.h5",
                            "fake.h5"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
