@@ -1,6 +1,8 @@
 /* vds_check.c - are the shards of a virtual merge beside it? (vds_check.h) */
 #include "vds_check.h"
 
+#include "input.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,19 +61,6 @@ void fmt_strings_free(char **v, size_t n)
     free(v);
 }
 
-static int is_hdf5_file(const char *path)
-{
-    static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n',
-                                         0x1a, '\n'};
-    unsigned char head[8];
-    FILE *f = fopen(path, "rb");
-    if (f == NULL)
-        return 0;
-    size_t got = fread(head, 1, sizeof head, f);
-    fclose(f);
-    return got == sizeof head && memcmp(head, sig, sizeof sig) == 0;
-}
-
 int fmt_vds_check(hid_t file, const char *path, struct err *e)
 {
     size_t n = 0;
@@ -85,7 +74,7 @@ int fmt_vds_check(hid_t file, const char *path, struct err *e)
             snprintf(full, sizeof full, "%s", names[i]);
         else
             snprintf(full, sizeof full, "%.*s%s", dir_len, path, names[i]);
-        if (!is_hdf5_file(full)) {
+        if (fmt_input_is_hdf5(full) != 1) {
             rc = err_set(e, ERR_NOINPUT, "a virtual merge (seat-pipeline "
                          "merge --virtual) whose shard %.200s is missing or "
                          "unreadable: keep the shards beside it, or merge "
