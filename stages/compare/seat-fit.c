@@ -363,7 +363,7 @@ static int fit_all(const struct opts *o, const struct model *m,
 {
     struct cmp_frame placed;
     cmp_frame_init(&placed);
-    int rc = 0, pads = sns_n_pads(src), any = 0;
+    int rc = 0, pads = sns_n_pads(src);
     size_t n = sns_n_frames(src);
     for (size_t i = 0; i < n && rc == 0; i++) {
         long num = sns_frame_number(src, i);
@@ -384,13 +384,45 @@ static int fit_all(const struct opts *o, const struct model *m,
             fill(f, &r, &rec);
             rc = fmt_schema_write(wr, &fit_schema, m->base.id, &rec, 0, NULL,
                                   NULL, e);
-            any = 1;
         }
     }
     cmp_frame_free(&placed);
-    if (rc == 0 && !any)
-        rc = err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
-                     "numbered so", o->first, o->last, o->sensor);
+    return rc;
+}
+
+/* Before any output: some frame is selected, and the ROI holds a cell of
+ * the first one (every frame of a file has the same cells). */
+static int check_selection(const struct opts *o, struct sns_source *src,
+                           struct err *e)
+{
+    size_t n = sns_n_frames(src), first = n;
+    for (size_t i = 0; i < n && first == n; i++) {
+        long num = sns_frame_number(src, i);
+        if (o->last < o->first || (num >= o->first && num <= o->last))
+            first = i;
+    }
+    if (first == n)
+        return err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
+                       "numbered so (its frames are %ld to %ld)", o->first,
+                       o->last, o->sensor, sns_frame_number(src, 0),
+                       sns_frame_number(src, n - 1));
+    const struct sns_frame *f;
+    struct cmp_frame placed;
+    cmp_frame_init(&placed);
+    int rc = sns_read(src, first, o->pad ? o->pad : 1, &f, e);
+    if (rc == 0)
+        rc = sns_place_frame(&o->pl, f, &placed, e);
+    size_t in = 0;
+    for (size_t i = 0; rc == 0 && i < placed.n; i++) {
+        const struct cmp_cell *k = &placed.cell[i];
+        double u = 0.5 * (k->u0_m + k->u1_m), v = 0.5 * (k->v0_m + k->v1_m);
+        in += v >= o->roi.v0_m && v < o->roi.v1_m && u >= o->roi.u0_m &&
+              u < o->roi.u1_m;
+    }
+    cmp_frame_free(&placed);
+    if (rc == 0 && in == 0)
+        rc = err_set(e, ERR_DATA, "--roi %s holds no sensor of %s as placed",
+                     o->roi_text, o->sensor);
     return rc;
 }
 
@@ -464,6 +496,8 @@ int main(int argc, char **argv)
                     : sns_place_centre_v0_m(f, o.pl.up, o.roi.v0_m,
                                             o.roi.v1_m, 0.5);
     }
+    if (rc == 0)
+        rc = check_selection(&o, src, &e);
     if (rc == 0)
         rc = run(&o, &m, src, argc, argv, &e);
     sns_close(src);

@@ -5,7 +5,7 @@
 # cannot slip past it.
 fail() { echo "FAIL: $*"; exit 1; }
 programs="seat-segment seat-forces seat-contact seat-map seat-frames
-seat-compare seat-pipeline seat-tui seat-convert seat-material seat-calibrate"
+seat-compare seat-fit seat-pipeline seat-tui seat-convert seat-material seat-calibrate"
 version=$(sed -n 's/^#define SEAT_VERSION "\(.*\)"$/\1/p' "$TOP/stages/cli/cli.h")
 [ -n "$version" ] || fail "no SEAT_VERSION in cli.h"
 bindir=$(dirname "$(command -v seat-segment)")
