@@ -16,7 +16,7 @@ make -s -C "$TOP" install DESTDIR="$root" PREFIX="$prefix" DATADIR="$datadir" \
     B="$b" BIN="$bindir" > make.log 2>&1 || { cat make.log; fail "make install"; }
 r=$root$prefix
 programs=$(cd "$bindir" && ls seat-*)
-[ $(echo $programs | wc -w) = 11 ] || fail "not eleven programs: $programs"
+[ $(echo $programs | wc -w) = 12 ] || fail "not twelve programs: $programs"
 for p in $programs; do
     [ -x "$r/bin/$p" ] || fail "$p not installed"
     [ -f "$r/share/man/man1/$p.1" ] || fail "$p.1 not installed"
