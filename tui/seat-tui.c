@@ -54,6 +54,8 @@ static const char usage[] =
     "  --frame N           first frame shown, as the file numbers it\n"
     "  --pad N             pad of a multi-pad file (XSENSOR insoles; default 1)\n"
     "  --roi V0:V1[,U0:U1] region of interest, m (default 0.08:0.2, the lumbar band)\n"
+    "  --fit FILE          seat-fit's results for the recording: the fitted\n"
+    "                      lean of each frame shown beside the model's\n"
     "Screen:\n"
     "  --scale-kPa P       top of the colour/character scale, kPa (default: the\n"
     "                      larger peak, rounded up)\n"
@@ -64,15 +66,18 @@ static const char usage[] =
     "  -h, --help          print this help and exit\n"
     "  -V, --version       print the version and exit\n"
     "\n"
-    "Keys: Left/Right recline -/+1 deg, PgUp/PgDn -/+10, p posture, t/T tilt,\n"
-    "f/F friction, [/] sensor frame, b body, s save (NAME.h5: archive), ? help,\n"
-    "q quit.  NO_COLOR or TERM=vt100 draws the map with characters.\n";
+    "Keys: Left/Right (h/l) recline -/+1 deg, PgUp/PgDn -/+10, p posture,\n"
+    "t/T tilt, f/F friction, [/] sensor frame -/+1, Up/Down (k/j) -/+10,\n"
+    "{/} -/+100, g N Enter go to frame N, Space play/pause, n pad, c lock the\n"
+    "colour scale, z zoom into the ROI, b body, s save (NAME.h5: archive),\n"
+    "? help, q quit.  NO_COLOR or TERM=vt100 draws the map with characters.\n";
 
 enum {
     OPT_POSTURE = 256, OPT_RECLINE, OPT_BODY, OPT_STATURE, OPT_MASS,
     OPT_WAIST, OPT_CHEST, OPT_TILT, OPT_FRICTION, OPT_SEAT, OPT_SEAT_MAT,
     OPT_BODY_MAT, OPT_SENSOR, OPT_LAYOUT, OPT_PLACE, OPT_FORMAT, OPT_FRAME,
     OPT_PAD, OPT_ROI, OPT_SCALE, OPT_DUMP, OPT_SIZE, OPT_BENCH, OPT_VERSION,
+    OPT_FIT,
 };
 
 struct opts {
@@ -81,6 +86,7 @@ struct opts {
     double stature_m, mass_kg, waist_m, chest_m; /* NaN: from the body */
     struct tui_sensor_opts sensor;
     const char *roi;
+    const char *fit;
     double scale_kPa;
     int dump;
     long bench;
@@ -122,6 +128,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {"frame", required_argument, NULL, OPT_FRAME},
         {"pad", required_argument, NULL, OPT_PAD},
         {"roi", required_argument, NULL, OPT_ROI},
+        {"fit", required_argument, NULL, OPT_FIT},
         {"scale-kPa", required_argument, NULL, OPT_SCALE},
         {"dump", no_argument, NULL, OPT_DUMP},
         {"size", required_argument, NULL, OPT_SIZE},
@@ -154,6 +161,7 @@ static void parse(int argc, char **argv, struct opts *o)
         case OPT_FRAME: o->sensor.frame = cli_opt_long(optarg, "--frame", 0, 1000000000L); break;
         case OPT_PAD: o->sensor.pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
         case OPT_ROI: o->roi = optarg; break;
+        case OPT_FIT: o->fit = optarg; break;
         case OPT_SCALE: o->scale_kPa = cli_opt_double(optarg, "--scale-kPa", 1e-6, 1e6); break;
         case OPT_DUMP: o->dump = 1; break;
         case OPT_SIZE: parse_size(optarg, &o->cols, &o->rows); size_given = 1; break;
@@ -256,8 +264,8 @@ int main(int argc, char **argv)
     static struct tui t;
     struct opts o = {
         "normal", "paper", NULL, NULL, NULL, 135, 0.5, 0.3,
-        NAN, NAN, NAN, NAN, {NULL, NULL, NULL, NULL, 0, 0, 0, 0, 0}, NULL, NAN,
-        0, 0, 100, 40,
+        NAN, NAN, NAN, NAN, {NULL, NULL, NULL, NULL, 0, 0, 0, 0, 0}, NULL, NULL,
+        NAN, 0, 0, 100, 40,
     };
     struct err e = ERR_INIT;
     char layout[4096];
@@ -277,6 +285,8 @@ int main(int argc, char **argv)
     if ((rc = load_model(&o, &sm, &seat, &t.model, &e)) != 0)
         return cli_report(&e);
     set_case(&o, &t);
+    if (o.fit && (rc = tui_fit_load(&t.fit, o.fit, &e)) != 0)
+        return cli_report(&e);
 
     /* a sensor that cannot be read is shown on the screen, not fatal */
     o.sensor.roi_v0_m = t.roi.v0_m;

@@ -37,6 +37,12 @@
 #define TUI_RECLINE_BIG_DEG 10.0
 #define TUI_TILT_STEP 0.05
 #define TUI_FRICTION_STEP 0.05
+/* Frames a step of the recording player moves (Up/Down, {/}). */
+#define TUI_FRAME_STEP10 10
+#define TUI_FRAME_STEP100 100
+/* The playing rate when the frames carry no time_s: 10 frames/s, the rate
+ * of the Sensomative recordings (their README), s per frame. */
+#define TUI_DEFAULT_FRAME_S 0.1
 
 enum tui_action {
     ACT_NONE,
@@ -57,6 +63,15 @@ enum tui_action {
     ACT_HELP,
     ACT_REDRAW,
     ACT_BACK,
+    ACT_GOTO,
+    ACT_PLAY,
+    ACT_FRAME_BACK10,
+    ACT_FRAME_FWD10,
+    ACT_FRAME_BACK100,
+    ACT_FRAME_FWD100,
+    ACT_SCALE_LOCK,
+    ACT_PAD_NEXT,
+    ACT_ZOOM,
 };
 
 struct tui_key {
@@ -98,6 +113,29 @@ struct tui_sim {
 
 enum tui_screen_id { SCR_MAIN, SCR_HELP, SCR_N };
 
+/* seat-fit's results (--fit FILE): one entry per fit record. */
+struct tui_fit_entry {
+    long frame;
+    int pad;
+    double tilt, se_tilt, recline_deg, misfit;
+    char posture[SEAT_NAME_LEN];
+    int edge;
+};
+struct tui_fit {
+    const char *path;     /* NULL: none loaded */
+    struct tui_fit_entry *e;
+    size_t n;
+};
+/* Read the fit records of a seat-fit stream (errors name file and line;
+ * ERR_DATA when it holds no fit record). */
+int tui_fit_load(struct tui_fit *f, const char *path, struct err *e);
+void tui_fit_free(struct tui_fit *f);
+/* The fit of frame number `frame`, pad `pad`, or NULL. */
+const struct tui_fit_entry *tui_fit_find(const struct tui_fit *f, long frame,
+                                         int pad);
+
+enum tui_prompt_kind { PROMPT_SAVE, PROMPT_GOTO };
+
 struct tui {
     struct tui_model model;
     struct seat_case c;
@@ -112,11 +150,18 @@ struct tui {
     int quit;
     /* the save prompt: active while prompting = 1 */
     int prompting;
+    enum tui_prompt_kind prompt_kind;
     char prompt_buf[256];
     size_t prompt_len;
     char status[300];          /* one line under the maps */
     int status_is_error;
     double last_ms;            /* time of the last compute + draw */
+    /* the recording player */
+    int playing;               /* 1: frames advance at play_dt_s */
+    double play_dt_s;          /* s per frame: from time_s, or the default */
+    int play_rate_known;       /* 1: play_dt_s from the frames' time_s */
+    int zoom;                  /* 1: the maps show the ROI only */
+    struct tui_fit fit;        /* --fit FILE */
     int argc;                  /* the command line, for provenance */
     char *const *argv;
 };
@@ -153,14 +198,23 @@ extern const struct tui_screen tui_screens[SCR_N];
  * canvas is under TUI_MIN_COLS x TUI_MIN_ROWS. */
 void tui_draw(struct tui *t, struct tui_canvas *cv);
 
-/* The save prompt: a raw key while prompting (Enter saves, Esc cancels,
- * Backspace edits).  Returns 1 when the prompt ended. */
+/* The prompts (save: a file name; go to: a frame number): a raw key while
+ * prompting (Enter saves or goes, Esc cancels, Backspace edits).  Returns
+ * 1 when the prompt ended, 2 when it ended on a new frame (tui_compute is
+ * due), 0 while it goes on. */
 int tui_prompt_key(struct tui *t, int key);
 
 /* Save the current case to path: a stream (case, segment, force, ellipse
  * records, and a metric record when a frame is shown), or an archive when
  * the name ends in .h5 (the same records, the map and the frame). */
 int tui_save(const struct tui *t, const char *path, struct err *e);
+
+/* The player: move to the next frame; at the last one, stop playing and
+ * say so.  1 when a frame was read (tui_compute is due). */
+int tui_play_step(struct tui *t);
+
+/* Go to the frame the file numbers `number` (the `g` prompt). */
+int tui_goto_number(struct tui *t, long number);
 
 /* Set the status line (printf style). */
 void tui_status(struct tui *t, int is_error, const char *fmt, ...)

@@ -24,6 +24,8 @@ void tui_init(struct tui *t)
     t->pmax_kPa = NAN;
     t->screen = SCR_MAIN;
     t->sim.ok = 0;
+    t->play_dt_s = TUI_DEFAULT_FRAME_S;
+    t->sensor.time_s = NAN;
 }
 
 void tui_fini(struct tui *t)
@@ -33,6 +35,7 @@ void tui_fini(struct tui *t)
     t->sim.cells_cap = 0;
     tui_sensor_close(&t->sensor);
     tui_agree_fini(&t->agree);
+    tui_fit_free(&t->fit);
 }
 
 void tui_status(struct tui *t, int is_error, const char *fmt, ...)
@@ -90,6 +93,54 @@ static int goto_frame(struct tui *t, long index)
     return 1;
 }
 
+/* A step of many frames stops at the first or last one; at it already,
+ * goto_frame says so. */
+static long clamp_index(const struct tui *t, long index)
+{
+    long last = t->sensor.n_frames - 1;
+    if (index < 0)
+        return t->sensor.index == 0 ? -1 : 0;
+    if (index > last)
+        return t->sensor.index == last ? last + 1 : last;
+    return index;
+}
+
+int tui_play_step(struct tui *t)
+{
+    double before = t->sensor.time_s;
+    if (!t->sensor.ok || t->sensor.index + 1 >= t->sensor.n_frames) {
+        t->playing = 0;
+        tui_status(t, 0, "end of the recording: frame %ld, paused",
+                   t->sensor.number);
+        return 0;
+    }
+    if (!goto_frame(t, t->sensor.index + 1)) {
+        t->playing = 0;
+        return 0;
+    }
+    double dt = t->sensor.time_s - before;
+    if (isfinite(dt) && dt > 0 && dt < 60) {
+        t->play_dt_s = dt;
+        t->play_rate_known = 1;
+    }
+    return 1;
+}
+
+int tui_goto_number(struct tui *t, long number)
+{
+    if (!t->sensor.ok)
+        return goto_frame(t, 0);
+    long index = sns_find(t->sensor.src, number);
+    if (index < 0) {
+        tui_status(t, 1, "no frame numbered %ld (frames %ld to %ld)", number,
+                   sns_frame_number(t->sensor.src, 0),
+                   sns_frame_number(t->sensor.src,
+                                    (size_t)t->sensor.n_frames - 1));
+        return 0;
+    }
+    return goto_frame(t, index);
+}
+
 int tui_case_act(struct tui *t, enum tui_action a)
 {
     struct seat_case *c = &t->c;
@@ -106,8 +157,12 @@ int tui_case_act(struct tui *t, enum tui_action a)
             d = -d;
         double r = step(c->recline_deg, d, TUI_RECLINE_MIN_DEG,
                         TUI_RECLINE_MAX_DEG);
-        if (r == c->recline_deg)
+        if (r == c->recline_deg) {
+            tui_status(t, 0, "recline at its limit, %.0f deg (the model "
+                       "takes %.0f to %.0f deg)", r, TUI_RECLINE_MIN_DEG,
+                       TUI_RECLINE_MAX_DEG);
             return 0;
+        }
         c->recline_deg = r;
         return 1;
     }
@@ -146,6 +201,26 @@ int tui_case_act(struct tui *t, enum tui_action a)
         return goto_frame(t, t->sensor.index - 1);
     case ACT_FRAME_NEXT:
         return goto_frame(t, t->sensor.index + 1);
+    case ACT_FRAME_BACK10:
+    case ACT_FRAME_FWD10:
+    case ACT_FRAME_BACK100:
+    case ACT_FRAME_FWD100: {
+        long d = a == ACT_FRAME_BACK10 || a == ACT_FRAME_FWD10
+                     ? TUI_FRAME_STEP10 : TUI_FRAME_STEP100;
+        if (a == ACT_FRAME_BACK10 || a == ACT_FRAME_BACK100)
+            d = -d;
+        return goto_frame(t, clamp_index(t, t->sensor.index + d));
+    }
+    case ACT_PAD_NEXT:
+        if (!t->sensor.ok || t->sensor.n_pads < 2) {
+            tui_status(t, 0, "one pad only");
+            return 0;
+        }
+        t->sensor.pad = t->sensor.pad % t->sensor.n_pads + 1;
+        if (!goto_frame(t, t->sensor.index))
+            return 0;
+        tui_status(t, 0, "pad %d of %d", t->sensor.pad, t->sensor.n_pads);
+        return 1;
     default:
         return 0;
     }

@@ -60,8 +60,12 @@ static void status_line(struct tui *t, struct tui_canvas *cv, int y)
 {
     if (t->prompting) {
         tui_canvas_hline(cv, 0, y, cv->cols, ' ', TUI_PROMPT);
-        int x = tui_canvas_str(cv, 0, y, "save to (NAME.h5: archive, "
-                                         "else stream; Esc cancels): ",
+        int x = tui_canvas_str(cv, 0, y,
+                               t->prompt_kind == PROMPT_GOTO
+                                   ? "go to frame number (Enter; Esc "
+                                     "cancels): "
+                                   : "save to (NAME.h5: archive, "
+                                     "else stream; Esc cancels): ",
                                TUI_PROMPT);
         /* show the end of a name longer than the line */
         const char *b = t->prompt_buf;
@@ -75,6 +79,13 @@ static void status_line(struct tui *t, struct tui_canvas *cv, int y)
     if (t->status[0])
         tui_canvas_str(cv, 0, y, t->status,
                        t->status_is_error ? TUI_ERROR : TUI_NOTE);
+    else if (t->playing)
+        tui_canvas_printf(cv, 0, y, TUI_NOTE,
+                          "playing at %.3g frames/s (%s); Space pauses",
+                          1 / t->play_dt_s,
+                          t->play_rate_known ? "the frames' time_s"
+                                             : "default: the file gives no "
+                                               "times");
     else if (!t->sim.ok)
         tui_canvas_str(cv, 0, y, t->sim.msg, TUI_ERROR);
     else if (t->sensor.path && !t->sensor.ok)
@@ -86,6 +97,29 @@ static void status_line(struct tui *t, struct tui_canvas *cv, int y)
                           t->sim.n_el, t->sim.total_N,
                           t->sim.grid.du_m * UNIT_CM_PER_M,
                           t->sim.grid.dv_m * UNIT_CM_PER_M);
+}
+
+/* The maps' box: the whole backrest, or zoomed (z) the region of interest
+ * clipped to it (u: the seat's width when the ROI has no u range). */
+static void fit_box(const struct tui *t, int x, int w, int h,
+                    struct tui_map_box *b)
+{
+    const struct seat_surface *seat = t->model.seat;
+    double u0 = -seat->width_m / 2, u1 = seat->width_m / 2;
+    double v0 = 0, v1 = seat->height_m;
+    if (t->zoom) {
+        u0 = fmax(u0, t->roi.u0_m);
+        u1 = fmin(u1, t->roi.u1_m);
+        v0 = fmax(v0, t->roi.v0_m);
+        v1 = fmin(v1, t->roi.v1_m);
+        if (!(u0 < u1 && v0 < v1)) { /* the ROI lies off the backrest */
+            u0 = -seat->width_m / 2;
+            u1 = seat->width_m / 2;
+            v0 = 0;
+            v1 = seat->height_m;
+        }
+    }
+    tui_map_fit_rect(u0, u1, v0, v1, x, 3, w, h, b);
 }
 
 static void draw_main(struct tui *t, struct tui_canvas *cv)
@@ -103,10 +137,11 @@ static void draw_main(struct tui *t, struct tui_canvas *cv)
     struct tui_map_box sim_box, meas_box;
     char what[160];
 
-    snprintf(what, sizeof what, "%s, recline %.1f deg, %s", t->c.posture,
-             t->c.recline_deg, t->c.body);
+    snprintf(what, sizeof what, "%s, recline %.1f deg, %s%s%s", t->c.posture,
+             t->c.recline_deg, t->c.body, t->zoom ? ", zoom: roi" : "",
+             isfinite(t->pmax_kPa) ? ", scale locked" : "");
     title_bar(t, cv, what);
-    tui_map_fit(t->model.seat, TUI_VLABEL_W + 1, 3, inner_w, inner_h, &sim_box);
+    fit_box(t, TUI_VLABEL_W + 1, inner_w, inner_h, &sim_box);
     if (isfinite(t->roi.u0_m) || isfinite(t->roi.u1_m))
         tui_canvas_printf(cv, sim_box.x, 1, TUI_LABEL,
                           "sim, roi v %.2f-%.2f, u %.2f-%.2f m",
@@ -116,11 +151,18 @@ static void draw_main(struct tui *t, struct tui_canvas *cv)
                           "simulated, box = roi %.2f-%.2f m", t->roi.v0_m,
                           t->roi.v1_m);
     tui_map_draw_sim(t, cv, &sim_box, pmax);
+    if (t->sim.ok && t->sim.n_el == 0) {
+        char why[200];
+        snprintf(why, sizeof why, "Nothing touches the backrest: the %s "
+                 "posture at recline %.1f deg puts no body segment on it "
+                 "(p: another posture; Left/Right: the recline).",
+                 t->c.posture, t->c.recline_deg);
+        tui_map_message(cv, &sim_box, why);
+    }
     tui_map_frame(cv, &sim_box);
     tui_map_outline(cv, &sim_box, &t->roi);
     if (has_sensor) {
-        tui_map_fit(t->model.seat, block_w + TUI_VLABEL_W + 1, 3, inner_w, inner_h,
-                &meas_box);
+        fit_box(t, block_w + TUI_VLABEL_W + 1, inner_w, inner_h, &meas_box);
         if (t->sensor.ok) {
             const char *how = t->sensor.cf.calibrated
                                   ? ""
@@ -190,9 +232,42 @@ static int act_main(struct tui *t, enum tui_action a)
         t->screen = SCR_HELP;
         return 0;
     case ACT_SAVE:
+    case ACT_GOTO:
+        if (a == ACT_GOTO && !t->sensor.ok) {
+            tui_status(t, 1, "no sensor frames to go to (--sensor FILE)");
+            return 0;
+        }
         t->prompting = 1;
+        t->prompt_kind = a == ACT_GOTO ? PROMPT_GOTO : PROMPT_SAVE;
         t->prompt_len = 0;
         t->prompt_buf[0] = '\0';
+        return 0;
+    case ACT_PLAY:
+        if (!t->sensor.ok) {
+            tui_status(t, 1, "no recording to play (--sensor FILE)");
+            return 0;
+        }
+        t->playing = !t->playing;
+        if (t->playing)
+            t->status[0] = '\0';
+        else
+            tui_status(t, 0, "paused at frame %ld", t->sensor.number);
+        return 0;
+    case ACT_SCALE_LOCK:
+        if (isfinite(t->pmax_kPa)) {
+            t->pmax_kPa = NAN;
+            tui_status(t, 0, "colour scale: automatic (the larger peak)");
+        } else {
+            t->pmax_kPa = tui_map_scale_Pa(t) / UNIT_PA_PER_KPA;
+            tui_status(t, 0, "colour scale locked at %.4g kPa (c unlocks)",
+                       t->pmax_kPa);
+        }
+        return 0;
+    case ACT_ZOOM:
+        t->zoom = !t->zoom;
+        tui_status(t, 0, t->zoom ? "zoomed into the region of interest "
+                                   "(z: the whole backrest)"
+                                 : "the whole backrest");
         return 0;
     default:
         t->status[0] = '\0';

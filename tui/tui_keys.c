@@ -8,8 +8,8 @@
 #define KEY_ESC 27
 
 const struct tui_key tui_keys[] = {
-    {KEY_LEFT, ACT_RECLINE_DOWN, "Left", "recline -1 deg", "recline -/+1"},
-    {KEY_RIGHT, ACT_RECLINE_UP, "Right", "recline +1 deg", ""},
+    {KEY_LEFT, ACT_RECLINE_DOWN, "Left", "recline -1 deg (h)", "recline -/+1"},
+    {KEY_RIGHT, ACT_RECLINE_UP, "Right", "recline +1 deg (l)", ""},
     {KEY_PPAGE, ACT_RECLINE_DOWN10, "PgUp", "recline -10 deg", "-/+10"},
     {KEY_NPAGE, ACT_RECLINE_UP10, "PgDn", "recline +10 deg", ""},
     {'p', ACT_POSTURE_NEXT, "p", "next posture", "posture"},
@@ -19,6 +19,17 @@ const struct tui_key tui_keys[] = {
     {'F', ACT_FRICTION_UP, "F", "friction +0.05", ""},
     {'[', ACT_FRAME_PREV, "[", "previous sensor frame", "frame -/+"},
     {']', ACT_FRAME_NEXT, "]", "next sensor frame", ""},
+    {KEY_UP, ACT_FRAME_BACK10, "Up", "sensor frame -10 (k)", "frame -/+10"},
+    {KEY_DOWN, ACT_FRAME_FWD10, "Down", "sensor frame +10 (j)", ""},
+    {'{', ACT_FRAME_BACK100, "{", "sensor frame -100", "-/+100"},
+    {'}', ACT_FRAME_FWD100, "}", "sensor frame +100", ""},
+    {'g', ACT_GOTO, "g", "go to the frame numbered N (type N, Enter)",
+     "go to"},
+    {' ', ACT_PLAY, "Space", "play / pause the recording at its own rate "
+     "(time_s; 10/s when unknown)", "play"},
+    {'n', ACT_PAD_NEXT, "n", "next pad of a multi-pad file", "pad"},
+    {'c', ACT_SCALE_LOCK, "c", "lock / unlock the colour scale", "lock scale"},
+    {'z', ACT_ZOOM, "z", "zoom into the region of interest / back", "zoom"},
     {'b', ACT_BODY_NEXT, "b", "next named body", "body"},
     {'s', ACT_SAVE, "s", "save the case (name.h5: archive, else stream)",
      "save"},
@@ -28,6 +39,8 @@ const struct tui_key tui_keys[] = {
     {KEY_ESC, ACT_BACK, NULL, NULL, NULL},
     {'h', ACT_RECLINE_DOWN, NULL, NULL, NULL},
     {'l', ACT_RECLINE_UP, NULL, NULL, NULL},
+    {'k', ACT_FRAME_BACK10, NULL, NULL, NULL},
+    {'j', ACT_FRAME_FWD10, NULL, NULL, NULL},
     {'Q', ACT_QUIT, NULL, NULL, NULL},
 };
 const size_t tui_n_keys = sizeof tui_keys / sizeof tui_keys[0];

@@ -17,7 +17,14 @@
 void tui_map_fit(const struct seat_surface *seat, int x, int y, int w,
                     int h, struct tui_map_box *b)
 {
-    double W = seat->width_m, H = seat->height_m;
+    tui_map_fit_rect(-seat->width_m / 2, seat->width_m / 2, 0,
+                     seat->height_m, x, y, w, h, b);
+}
+
+void tui_map_fit_rect(double u0_m, double u1_m, double v0_m, double v1_m,
+                      int x, int y, int w, int h, struct tui_map_box *b)
+{
+    double W = u1_m - u0_m, H = v1_m - v0_m;
     double du = W / w;
     if (H / (CHAR_ASPECT * h) > du)
         du = H / (CHAR_ASPECT * h);
@@ -33,10 +40,10 @@ void tui_map_fit(const struct seat_surface *seat, int x, int y, int w,
         b->nv = 1;
     b->x = x;
     b->y = y;
-    b->u0_m = -W / 2;
-    b->u1_m = W / 2;
-    b->v0_m = 0;
-    b->v1_m = H;
+    b->u0_m = u0_m;
+    b->u1_m = u1_m;
+    b->v0_m = v0_m;
+    b->v1_m = v1_m;
 }
 
 static void cell_rect(const struct tui_map_box *b, int ix, int iy, double *u0,

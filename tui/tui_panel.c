@@ -145,6 +145,30 @@ static void panel_agree(struct tui *t, struct panel *p)
          num(b, "%.0f", m->spd_meas_pct));
 }
 
+/* seat-fit's lean for the frame shown, next to the model's (--fit). */
+static void panel_fit(struct tui *t, struct panel *p)
+{
+    char a[24];
+    if (!t->fit.path || !t->sensor.ok)
+        return;
+    line(p, TUI_TITLE, "%-*s", p->w, " seat-fit, this frame");
+    const struct tui_fit_entry *f =
+        tui_fit_find(&t->fit, t->sensor.number, t->sensor.pad);
+    if (f == NULL) {
+        line(p, TUI_NOTE, " no fit of frame %ld", t->sensor.number);
+        return;
+    }
+    if (!isfinite(f->tilt)) {
+        line(p, TUI_NOTE, " not fitted: nothing loaded");
+        return;
+    }
+    line(p, TUI_NORMAL, " tilt fit %.2f%s  model %.2f", f->tilt,
+         f->edge ? "|" : "", t->c.tilt);
+    line(p, TUI_NORMAL, " se %s  misfit %.3f", num(a, "%.3f", f->se_tilt),
+         f->misfit);
+    line(p, TUI_NORMAL, " recline %.1f  %s", f->recline_deg, f->posture);
+}
+
 void tui_panel_draw(struct tui *t, struct tui_canvas *cv, int x, int y,
                     int y_end, int w)
 {
@@ -153,4 +177,5 @@ void tui_panel_draw(struct tui *t, struct tui_canvas *cv, int x, int y,
     panel_loads(t, &p);
     panel_maps(t, &p);
     panel_agree(t, &p);
+    panel_fit(t, &p);
 }

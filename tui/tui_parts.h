@@ -21,6 +21,9 @@ struct tui_map_box {
  * keeping a terminal cell's 2:1 aspect, with its top-left at (x, y). */
 void tui_map_fit(const struct seat_surface *seat, int x, int y, int w, int h,
                  struct tui_map_box *b);
+/* The same for any backrest rectangle u0..u1 x v0..v1 (the zoom). */
+void tui_map_fit_rect(double u0_m, double u1_m, double v0_m, double v1_m,
+                      int x, int y, int w, int h, struct tui_map_box *b);
 
 /* The top of the shading scale, Pa: --scale-kPa, or the larger peak of the
  * two maps rounded up so that every shade's bound is a round number. */

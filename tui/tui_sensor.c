@@ -78,6 +78,7 @@ int tui_sensor_goto(struct tui_sensor *s, long index, struct err *e)
         return rc;
     s->index = index;
     s->number = f->frame;
+    s->time_s = f->time_s;
     s->units = f->units;
     frame_stats(s);
     return 0;

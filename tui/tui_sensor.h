@@ -38,6 +38,7 @@ struct tui_sensor {
     long n_frames;
     long index;           /* 0-based position of the current frame */
     long number;          /* the frame's number as the file gives it */
+    double time_s;        /* the frame's time, s (NaN: the file has none) */
     int pad, n_pads;      /* the pad shown (1-based) of how many */
     enum sns_units units;
     struct cmp_frame cf;  /* the current frame on the backrest */

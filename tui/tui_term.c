@@ -184,18 +184,34 @@ int tui_term_run(struct tui *t, struct err *e)
         return err_set(e, ERR_NOMEM, "out of memory");
     }
     cycle(t, &cv, 1);
+    double due_ms = 0; /* the player's next frame */
     while (!t->quit && !got_signal) {
+        int wait = KEY_TIMEOUT_MS;
+        if (t->playing) {
+            double left = due_ms - now_ms();
+            wait = left <= 0 ? 0 : left < KEY_TIMEOUT_MS ? (int)ceil(left)
+                                                         : KEY_TIMEOUT_MS;
+        }
+        timeout(wait);
         int key = getch();
-        if (key == ERR)
+        if (key == ERR) {
+            if (t->playing && now_ms() >= due_ms) {
+                int moved = tui_play_step(t);
+                due_ms += t->play_dt_s * 1e3;
+                if (due_ms < now_ms()) /* slower than the recording: */
+                    due_ms = now_ms();  /* drop no frame, fall behind */
+                cycle(t, &cv, moved);
+            }
             continue;
+        }
+        int was_playing = t->playing;
         int compute = 0;
         if (key == KEY_RESIZE) {
             if (resize_canvas(&cv) != 0)
                 break;
             clear();
         } else if (t->prompting) {
-            compute = 0;
-            tui_prompt_key(t, key);
+            compute = tui_prompt_key(t, key) == 2;
         } else {
             enum tui_action a = tui_key_action(key);
             if (cv.cols < TUI_MIN_COLS || cv.rows < TUI_MIN_ROWS) {
@@ -207,6 +223,8 @@ int tui_term_run(struct tui *t, struct err *e)
                 clearok(curscr, TRUE);
             compute = tui_screens[t->screen].act(t, a);
         }
+        if (t->playing && !was_playing)
+            due_ms = now_ms() + t->play_dt_s * 1e3;
         if (!t->quit)
             cycle(t, &cv, compute);
     }
