@@ -100,7 +100,21 @@ static void keys(void)
     CHECK(tui_key_action('s') == ACT_SAVE);
     CHECK(tui_key_action('?') == ACT_HELP);
     CHECK(tui_key_action('q') == ACT_QUIT);
-    CHECK(tui_key_action('z') == ACT_NONE);
+    /* the recording player (issue 16) and the vi keys beside the arrows */
+    CHECK(tui_key_action('g') == ACT_GOTO);
+    CHECK(tui_key_action(' ') == ACT_PLAY);
+    CHECK(tui_key_action(KEY_UP) == ACT_FRAME_BACK10);
+    CHECK(tui_key_action(KEY_DOWN) == ACT_FRAME_FWD10);
+    CHECK(tui_key_action('k') == ACT_FRAME_BACK10);
+    CHECK(tui_key_action('j') == ACT_FRAME_FWD10);
+    CHECK(tui_key_action('h') == ACT_RECLINE_DOWN);
+    CHECK(tui_key_action('l') == ACT_RECLINE_UP);
+    CHECK(tui_key_action('{') == ACT_FRAME_BACK100);
+    CHECK(tui_key_action('}') == ACT_FRAME_FWD100);
+    CHECK(tui_key_action('c') == ACT_SCALE_LOCK);
+    CHECK(tui_key_action('n') == ACT_PAD_NEXT);
+    CHECK(tui_key_action('z') == ACT_ZOOM);
+    CHECK(tui_key_action('x') == ACT_NONE);
     /* one key, one action: no key code twice in the table */
     int dup = 0;
     for (size_t i = 0; i < tui_n_keys; i++)
