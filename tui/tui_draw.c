@@ -198,16 +198,32 @@ static void draw_main(struct tui *t, struct tui_canvas *cv)
 
 static void draw_help(struct tui *t, struct tui_canvas *cv)
 {
-    int y = 2;
+    int y = 2, n_help = 0;
     title_bar(t, cv, "help");
     tui_canvas_str(cv, 2, y++, "keys", TUI_LABEL);
-    for (size_t i = 0; i < tui_n_keys && y < cv->rows - 2; i++) {
+    for (size_t i = 0; i < tui_n_keys; i++)
+        n_help += tui_keys[i].help != NULL;
+    /* two columns when one does not fit above the closing lines */
+    int per_col = n_help <= cv->rows - 9 ? n_help : (n_help + 1) / 2;
+    int col_w = per_col < n_help ? cv->cols / 2 : cv->cols, y0 = y, k_i = 0;
+    for (size_t i = 0; i < tui_n_keys; i++) {
         const struct tui_key *k = &tui_keys[i];
         if (!k->help)
             continue;
-        tui_canvas_str(cv, 4, y, k->label, TUI_KEY);
-        tui_canvas_str(cv, 12, y++, k->help, TUI_NORMAL);
+        int x = 4 + (k_i / per_col) * col_w;
+        int row = y0 + k_i % per_col;
+        k_i++;
+        if (row >= cv->rows - 2)
+            continue;
+        char help[256];
+        snprintf(help, sizeof help, "%s", k->help);
+        int room = (x + col_w <= cv->cols ? col_w : cv->cols - x) - 9;
+        if (room > 0 && (int)strlen(help) > room)
+            help[room] = '\0';
+        tui_canvas_str(cv, x, row, k->label, TUI_KEY);
+        tui_canvas_str(cv, x + 8, row, help, TUI_NORMAL);
     }
+    y = y0 + per_col;
     y++;
     tui_canvas_str(cv, 2, y++,
                    "The left map is the model, the right one the recorded "
