@@ -164,8 +164,10 @@ check-layers: $(MODEL_OBJ)
 	$(Q)bad=$$(for o in $(MODEL_OBJ); do nm -u $$o | grep -Ew '(f?printf|puts|fputs|fopen|fwrite|exit|abort|H5[A-Za-z_0-9]*|csv_[a-z_]*)' | sed "s|^|$$o: |"; done); \
 	if [ -n "$$bad" ]; then echo "$$bad"; echo "check-layers: a stage library calls I/O or exit (above)"; exit 1; fi
 
+# LeakSanitizer leaves out memory HDF5 keeps (tests/tools/lsan.supp says why).
 asan:
-	$(Q)$(MAKE) B=build-asan BIN=build-asan/bin CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" LDFLAGS="-fsanitize=address,undefined" test
+	$(Q)LSAN_OPTIONS="suppressions=$(CURDIR)/tests/tools/lsan.supp:print_suppressions=0" \
+	  $(MAKE) B=build-asan BIN=build-asan/bin CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" LDFLAGS="-fsanitize=address,undefined" test
 
 # --- main job, benchmark, fuzzing -------------------------------------------
 run: all

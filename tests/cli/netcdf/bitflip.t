@@ -11,11 +11,8 @@
 # netCDF-C included.  Those positions are counted, not tried; a flip in the
 # text itself is caught by text_crc32.
 fail() { echo "FAIL: $*"; exit 1; }
-# Under make asan: HDF5 leaks on its failure paths (a file whose close or
-# open failed is never freed, and fmt_hdf5_init turns its exit-time
-# clean-up off), which LeakSanitizer would turn into exit 1.
-ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0
-export ASAN_OPTIONS
+# (Under make asan, what HDF5 keeps on its failure paths is left out of
+# LeakSanitizer's report by tests/tools/lsan.supp; other leaks still fail.)
 py=
 for p in python3 /usr/bin/python3; do
     if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null; then

@@ -5,11 +5,8 @@
 # disk fills in the middle of the data, at the dimension scales, or at the
 # final close; and `ulimit -f` with SIGXFSZ ignored (no root needed).
 fail() { echo "FAIL: $*"; exit 1; }
-# Under make asan: HDF5 leaks on its failure paths (a file whose close or
-# open failed is never freed, and fmt_hdf5_init turns its exit-time
-# clean-up off), which LeakSanitizer would turn into exit 1.
-ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0
-export ASAN_OPTIONS
+# (Under make asan, what HDF5 keeps on its failure paths is left out of
+# LeakSanitizer's report by tests/tools/lsan.supp; other leaks still fail.)
 for p in seat-convert seat-segment seat-forces seat-contact seat-map seat-pipeline; do
     command -v $p >/dev/null || { echo "skip: $p is not built"; exit 77; }
 done
