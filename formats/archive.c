@@ -286,6 +286,7 @@ int fmt_archive_create(struct fmt_archive **out, const char *path,
     }
     ar->zip = ar_zip_new(); /* NULL: compress in this thread */
     ar->order.zip = ar->zip;
+    ar->maps.zip = ar->zip;
     *out = ar;
     return 0;
 }

@@ -55,7 +55,8 @@ struct ar_col {
     struct ar_zip *zip; /* numeric columns: compress in threads, or NULL */
 };
 
-/* Worker threads that shuffle + deflate whole chunks of numeric columns;
+/* Worker threads that shuffle + deflate whole chunks of numeric columns
+ * and of maps;
  * the file's thread writes them with H5Dwrite_chunk (archive_zip.c).
  * ar_zip_new returns NULL when threads cannot start or the machine's
  * native types differ from the file's little-endian ones: the caller then
@@ -66,6 +67,12 @@ struct ar_zip;
 struct ar_zip *ar_zip_new(void);
 int ar_zip_submit(struct ar_zip *z, hid_t dset, hsize_t offset, void **buf,
                   size_t nbytes, size_t esize);
+/* submit_copy: one chunk of a dataset of rank <= 3 whose first element is
+ * offset[rank], its nbytes (any size) copied from data, elements of esize
+ * bytes (the maps' float32 [case, v, u], a map a chunk). */
+int ar_zip_submit_copy(struct ar_zip *z, hid_t dset, const hsize_t *offset,
+                       int rank, const void *data, size_t nbytes,
+                       size_t esize);
 int ar_zip_drain(struct ar_zip *z);
 void ar_zip_free(struct ar_zip *z);
 

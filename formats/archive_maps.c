@@ -1,7 +1,8 @@
 /* archive_maps.c - pressure maps and sensor frames in the archive:
  *
  *   /maps/pressure   float32 [case, v, u], chunk = one map, shuffle+deflate
- *                    +Fletcher32, attributes u0_m du_m v0_m dv_m (m), units
+ *                    +Fletcher32 (applied by the archive's compression
+ *                    threads when it has them, ar_zip), attributes u0_m du_m v0_m dv_m (m), units
  *                    ("Pa"), long_name, _FillValue (NaN)
  *   /maps/case       the case id of each map: coordinate variable `case`
  *   /maps/v, /maps/u the cell centres, m: coordinate variables `v`, `u`
@@ -80,6 +81,19 @@ int ar_slab_append(hid_t d, hsize_t at, size_t rows, size_t cols,
     return rc;
 }
 
+int ar_slab_append_zip(struct ar_zip *z, hid_t d, hsize_t at, size_t rows,
+                       size_t cols, const float *cells)
+{
+    if (z == NULL)
+        return ar_slab_append(d, at, rows, cols, cells);
+    hsize_t size[3] = {at + 1, rows, cols};
+    hsize_t start[3] = {at, 0, 0};
+    if (H5Dset_extent(d, size) < 0)
+        return -1;
+    return ar_zip_submit_copy(z, d, start, 3, cells, rows * cols * sizeof *cells,
+                              sizeof *cells);
+}
+
 static int grid_attrs(hid_t d, double u0, double du, double v0, double dv,
                       const char *units)
 {
@@ -129,7 +143,8 @@ int ar_maps_put(struct ar_maps *m, hid_t file, const char *case_id,
     if (ar_col_full(&m->cases) && ar_col_flush(&m->cases, e) != 0)
         return e ? e->code : ERR_IO;
     errno = 0;
-    if (ar_slab_append(m->pressure, m->n, g->nv, g->nu, cells_Pa) != 0)
+    if (ar_slab_append_zip(m->zip, m->pressure, m->n, g->nv, g->nu,
+                           cells_Pa) != 0)
         return err_set(e, ERR_IO, "cannot write the map of case '%s'%s%s",
                        case_id, errno ? ": " : "",
                        errno ? strerror(errno) : "");

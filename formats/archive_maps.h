@@ -25,6 +25,7 @@ struct ar_maps {
     hid_t sensor;              /* /sensor */
     struct ar_frameset *sets;
     size_t n_sets, cap_sets;
+    struct ar_zip *zip;        /* compresses the maps, or NULL (not owned) */
 };
 
 void ar_maps_init(struct ar_maps *m);
@@ -41,6 +42,10 @@ void ar_maps_fini(struct ar_maps *m);
 /* Append one [rows, cols] float32 slab as index `at` of a 3-D dataset. */
 int ar_slab_append(hid_t d, hsize_t at, size_t rows, size_t cols,
                    const float *cells);
+/* The same through z's threads (ar_zip_submit_copy: written at the next
+ * submit or drain), or ar_slab_append when z is NULL. */
+int ar_slab_append_zip(struct ar_zip *z, hid_t d, hsize_t at, size_t rows,
+                       size_t cols, const float *cells);
 /* Create an extendible float32 [0, rows, cols] dataset, one slab a chunk,
  * NaN its fill value, with long_name. */
 hid_t ar_slab_create(hid_t loc, const char *name, size_t rows, size_t cols,

@@ -1,5 +1,6 @@
-/* archive_zip.c - compress whole chunks of numeric columns in worker
- * threads and write them with H5Dwrite_chunk (archive_int.h, ar_zip_*).
+/* archive_zip.c - compress whole chunks of numeric columns and of maps in
+ * worker threads and write them with H5Dwrite_chunk (archive_int.h,
+ * ar_zip_*).
  *
  * The filters are HDF5's own, applied here byte for byte as H5Z applies
  * them: shuffle (byte j of every element together, H5Z_FILTER_SHUFFLE),
@@ -20,17 +21,20 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#define AR_ZIP_MAX_RANK 3
+
 enum slot_state { SLOT_FREE, SLOT_QUEUED, SLOT_BUSY, SLOT_DONE };
 
 struct ar_slot {
     enum slot_state state;
     unsigned long seq;
     hid_t dset;
-    hsize_t offset;       /* first row of the chunk */
+    hsize_t offset[AR_ZIP_MAX_RANK]; /* the chunk's first element */
     size_t nbytes, esize;
-    unsigned char *raw;   /* AR_ROWS * 8 bytes; swapped with the column's */
+    unsigned char *raw;   /* swapped with a column's, or a map copied in */
     unsigned char *tmp;   /* the shuffled bytes */
     unsigned char *out;
+    size_t raw_cap, tmp_cap; /* bytes allocated: at least AR_ROWS * 8 */
     uLongf out_cap, out_len;
     int ok;
 };
@@ -130,7 +134,8 @@ struct ar_zip *ar_zip_new(void)
      * the file's little-endian */
     if (H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) <= 0 ||
         H5Tequal(H5T_NATIVE_INT64, H5T_STD_I64LE) <= 0 ||
-        H5Tequal(H5T_NATIVE_UINT16, H5T_STD_U16LE) <= 0)
+        H5Tequal(H5T_NATIVE_UINT16, H5T_STD_U16LE) <= 0 ||
+        H5Tequal(H5T_NATIVE_FLOAT, H5T_IEEE_F32LE) <= 0)
         return NULL;
     struct ar_zip *z = calloc(1, sizeof *z);
     if (z == NULL)
@@ -150,6 +155,7 @@ struct ar_zip *ar_zip_new(void)
         s->tmp = malloc(raw);
         s->out = malloc(cap);
         s->out_cap = cap;
+        s->raw_cap = s->tmp_cap = raw;
         ok = s->raw && s->tmp && s->out;
     }
     if (ok && (pthread_mutex_init(&z->mu, NULL) != 0 ||
@@ -203,7 +209,7 @@ static void reap(struct ar_zip *z)
         pthread_mutex_unlock(&z->mu);
         if (!done)
             continue;
-        if (!s->ok || H5Dwrite_chunk(s->dset, H5P_DEFAULT, 0, &s->offset,
+        if (!s->ok || H5Dwrite_chunk(s->dset, H5P_DEFAULT, 0, s->offset,
                                      (size_t)s->out_len, s->out) < 0)
             z->failed = 1;
         pthread_mutex_lock(&z->mu);
@@ -212,8 +218,9 @@ static void reap(struct ar_zip *z)
     }
 }
 
-int ar_zip_submit(struct ar_zip *z, hid_t dset, hsize_t offset, void **buf,
-                  size_t nbytes, size_t esize)
+/* A free slot, after writing what is finished and waiting if none is free
+ * (returns with the lock held). */
+static struct ar_slot *free_slot(struct ar_zip *z)
 {
     for (;;) {
         reap(z);
@@ -225,24 +232,75 @@ int ar_zip_submit(struct ar_zip *z, hid_t dset, hsize_t offset, void **buf,
                 s = &z->slots[i];
             any_done |= z->slots[i].state == SLOT_DONE;
         }
-        if (s != NULL) {
-            void *t = s->raw;
-            s->raw = *buf;
-            *buf = t;
-            s->dset = dset;
-            s->offset = offset;
-            s->nbytes = nbytes;
-            s->esize = esize;
-            s->seq = z->seq++;
-            s->state = SLOT_QUEUED;
-            pthread_cond_signal(&z->work);
-            pthread_mutex_unlock(&z->mu);
-            return z->failed ? -1 : 0;
-        }
+        if (s != NULL)
+            return s;
         if (!any_done)
             pthread_cond_wait(&z->done, &z->mu);
         pthread_mutex_unlock(&z->mu);
     }
+}
+
+/* Queue s (the lock held, released here). */
+static int queue(struct ar_zip *z, struct ar_slot *s, hid_t dset,
+                 const hsize_t *offset, int rank, size_t nbytes, size_t esize)
+{
+    s->dset = dset;
+    for (int k = 0; k < AR_ZIP_MAX_RANK; k++)
+        s->offset[k] = k < rank ? offset[k] : 0;
+    s->nbytes = nbytes;
+    s->esize = esize;
+    s->seq = z->seq++;
+    s->state = SLOT_QUEUED;
+    pthread_cond_signal(&z->work);
+    pthread_mutex_unlock(&z->mu);
+    return z->failed ? -1 : 0;
+}
+
+int ar_zip_submit(struct ar_zip *z, hid_t dset, hsize_t offset, void **buf,
+                  size_t nbytes, size_t esize)
+{
+    struct ar_slot *s = free_slot(z);
+    void *t = s->raw;
+    s->raw = *buf;
+    *buf = t;
+    s->raw_cap = (size_t)AR_ROWS * 8; /* the column's buffer */
+    return queue(z, s, dset, &offset, 1, nbytes, esize);
+}
+
+/* Make *p hold at least n bytes (its content is not kept). */
+static int grow(unsigned char **p, size_t *cap, size_t n)
+{
+    if (*cap >= n)
+        return 0;
+    unsigned char *q = malloc(n);
+    if (q == NULL)
+        return -1;
+    free(*p);
+    *p = q;
+    *cap = n;
+    return 0;
+}
+
+int ar_zip_submit_copy(struct ar_zip *z, hid_t dset, const hsize_t *offset,
+                       int rank, const void *data, size_t nbytes, size_t esize)
+{
+    if (rank < 1 || rank > AR_ZIP_MAX_RANK || nbytes > (size_t)UINT32_MAX)
+        return -1;
+    struct ar_slot *s = free_slot(z);
+    /* a free slot is this thread's alone (workers take queued ones): it
+     * grows and is filled without the lock */
+    pthread_mutex_unlock(&z->mu);
+    size_t out_cap = (size_t)s->out_cap;
+    size_t bound = (size_t)compressBound((uLong)nbytes) + 4;
+    int ok = grow(&s->raw, &s->raw_cap, nbytes) == 0 &&
+             grow(&s->tmp, &s->tmp_cap, nbytes) == 0 &&
+             grow(&s->out, &out_cap, bound) == 0;
+    s->out_cap = (uLongf)out_cap;
+    if (!ok)
+        return -1;
+    memcpy(s->raw, data, nbytes);
+    pthread_mutex_lock(&z->mu);
+    return queue(z, s, dset, offset, rank, nbytes, esize);
 }
 
 int ar_zip_drain(struct ar_zip *z)
