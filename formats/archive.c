@@ -658,7 +658,7 @@ static long struct_variant(struct fmt_archive *ar, const struct fmt_schema *s,
     for (size_t i = 0; i < ar->n_cache; i++)
         if (ar->cache[i].s == s && ar->cache[i].with_case == with_case)
             return (long)ar->cache[i].variant;
-    const char *cols[72];
+    const char *cols[128];
     size_t n = 0;
     if (s->n_fields + 1 > sizeof cols / sizeof cols[0])
         return -err_set(e, ERR_INTERNAL, "too many columns for '%s'",

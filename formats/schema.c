@@ -232,7 +232,7 @@ int fmt_schema_read(const struct fmt_record *rec, const struct fmt_schema *s,
     return 0;
 }
 
-#define MAX_COLS 64
+#define MAX_COLS 128 /* the metric record has 72 */
 
 int fmt_schema_write(struct fmt_writer *wr, const struct fmt_schema *s,
                      const char *case_id, const void *in, size_t extra_n,

@@ -226,6 +226,19 @@ struct sns_metric_rec {
     double contrast_sim, contrast_meas;
     double left_sim, left_meas, upper_sim, upper_meas;
     double load_sim_N, load_meas_N, load_meas_raw_m2;
+    /* whole recordings, named regions, warnings (docs/compare.md) */
+    char sensor[256];     /* the recording's path as given */
+    double time_s;        /* the frame's time (empty when unknown) */
+    char warning[64];     /* cmp_warnings: why it cannot mean much */
+    int sim_cells;
+    double share_lower_right_sim, share_lower_left_sim, share_upper_right_sim, share_upper_left_sim;
+    double share_lower_right_meas, share_lower_left_meas, share_upper_right_meas, share_upper_left_meas;
+    double peak_lower_right_meas_Pa, peak_lower_left_meas_Pa, peak_upper_right_meas_Pa, peak_upper_left_meas_Pa;
+    double mean_lower_right_meas_Pa, mean_lower_left_meas_Pa, mean_upper_right_meas_Pa, mean_upper_left_meas_Pa;
+    double area_sim_5mmHg_m2, area_sim_30mmHg_m2, area_sim_70mmHg_m2;
+    double area_meas_5mmHg_m2, area_meas_30mmHg_m2, area_meas_70mmHg_m2;
+    /* over the recording up to this frame (seat-compare fills them) */
+    double pti_mean_meas_Pa_s, pti_peak_meas_Pa_s, cop_path_meas_m;
 };
 /* The schemas of the two kinds (register with fmt_units_register). */
 extern const struct fmt_schema sns_frame_schema;

@@ -90,6 +90,35 @@ static const struct fmt_field metric_fields[] = {
     F(struct sns_metric_rec, load_sim_N,       "N",     FMT_DBL),
     F(struct sns_metric_rec, load_meas_N,      "N",     FMT_DBL),
     F(struct sns_metric_rec, load_meas_raw_m2, "counts m2",    FMT_DBL),
+    F(struct sns_metric_rec, sensor, "", FMT_STR),
+    F(struct sns_metric_rec, time_s, "s", FMT_DBL),
+    F(struct sns_metric_rec, warning, "", FMT_STR),
+    F(struct sns_metric_rec, sim_cells, "1", FMT_INT),
+    F(struct sns_metric_rec, share_lower_right_sim, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_lower_left_sim, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_upper_right_sim, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_upper_left_sim, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_lower_right_meas, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_lower_left_meas, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_upper_right_meas, "1", FMT_DBL),
+    F(struct sns_metric_rec, share_upper_left_meas, "1", FMT_DBL),
+    F(struct sns_metric_rec, peak_lower_right_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, peak_lower_left_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, peak_upper_right_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, peak_upper_left_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, mean_lower_right_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, mean_lower_left_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, mean_upper_right_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, mean_upper_left_meas_Pa, "Pa", FMT_DBL),
+    F(struct sns_metric_rec, area_sim_5mmHg_m2, "m2", FMT_DBL),
+    F(struct sns_metric_rec, area_sim_30mmHg_m2, "m2", FMT_DBL),
+    F(struct sns_metric_rec, area_sim_70mmHg_m2, "m2", FMT_DBL),
+    F(struct sns_metric_rec, area_meas_5mmHg_m2, "m2", FMT_DBL),
+    F(struct sns_metric_rec, area_meas_30mmHg_m2, "m2", FMT_DBL),
+    F(struct sns_metric_rec, area_meas_70mmHg_m2, "m2", FMT_DBL),
+    F(struct sns_metric_rec, pti_mean_meas_Pa_s, "Pa s", FMT_DBL),
+    F(struct sns_metric_rec, pti_peak_meas_Pa_s, "Pa s", FMT_DBL),
+    F(struct sns_metric_rec, cop_path_meas_m, "m", FMT_DBL),
 };
 const struct fmt_schema sns_metric_schema = {
     "metric", metric_fields, sizeof metric_fields / sizeof metric_fields[0]};
@@ -200,4 +229,32 @@ void sns_metric_rec_fill(const struct cmp_metrics *m, int calibrated,
     r->load_sim_N = m->load_sim_N;
     r->load_meas_N = cal * m->load_meas;
     r->load_meas_raw_m2 = raw * m->load_meas;
+    r->time_s = NAN; /* the caller knows the frame */
+    r->pti_mean_meas_Pa_s = r->pti_peak_meas_Pa_s = r->cop_path_meas_m = NAN;
+    cmp_warnings(m, calibrated, r->warning, sizeof r->warning);
+    r->sim_cells = (int)m->sim_cells;
+    double *share_sim[] = {&r->share_lower_right_sim, &r->share_lower_left_sim,
+                           &r->share_upper_right_sim, &r->share_upper_left_sim};
+    double *share_meas[] = {&r->share_lower_right_meas,
+                            &r->share_lower_left_meas,
+                            &r->share_upper_right_meas,
+                            &r->share_upper_left_meas};
+    double *peak[] = {&r->peak_lower_right_meas_Pa, &r->peak_lower_left_meas_Pa,
+                      &r->peak_upper_right_meas_Pa, &r->peak_upper_left_meas_Pa};
+    double *mean[] = {&r->mean_lower_right_meas_Pa, &r->mean_lower_left_meas_Pa,
+                      &r->mean_upper_right_meas_Pa, &r->mean_upper_left_meas_Pa};
+    for (int k = 0; k < CMP_N_REGIONS; k++) {
+        *share_sim[k] = m->share_sim[k];
+        *share_meas[k] = m->share_meas[k];
+        *peak[k] = cal * m->region_peak_meas[k];
+        *mean[k] = cal * m->region_mean_meas[k];
+    }
+    double *area_sim[] = {&r->area_sim_5mmHg_m2, &r->area_sim_30mmHg_m2,
+                          &r->area_sim_70mmHg_m2};
+    double *area_meas[] = {&r->area_meas_5mmHg_m2, &r->area_meas_30mmHg_m2,
+                           &r->area_meas_70mmHg_m2};
+    for (int k = 0; k < CMP_N_THRESH; k++) {
+        *area_sim[k] = m->area_above_sim_m2[k];
+        *area_meas[k] = cal * m->area_above_meas_m2[k];
+    }
 }

@@ -351,6 +351,16 @@ int pl_cmd_paper(struct pl_opts *o)
                spath, sn.frame, sn.n_frames, LUMBAR_ROI, met.r,
                met.contrast_sim, met.contrast_meas, met.upper_sim,
                met.upper_meas, met.left_sim, met.left_meas);
+    if (compared) {
+        char why[64];
+        fflush(stdout); /* the warning after the line it is about */
+        if (cmp_warnings(&met, sn.placed.calibrated, why, sizeof why) > 0)
+            fprintf(stderr, "%s: warning: Fig. 8 comparison: %s (%zu cells "
+                    "in the region, %zu loaded by the simulation; fewer than "
+                    "%d, or raw counts, and the figures above cannot mean "
+                    "much: docs/compare.md)\n", cli_prog(), why, met.cells,
+                    met.sim_cells, CMP_FEW_CELLS);
+    }
     rc = figures(o, &k, &s.m.grid, &sn, have_sensor, &e);
     if (rc == 0)
         printf("figures: %s/fig6.png fig7.png fig8.png "

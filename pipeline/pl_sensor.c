@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "compare_series.h"
 #include "schema.h"
 
 /* The `sensel` record: one placed cell of the recorded frame. */
@@ -178,6 +179,12 @@ int pl_sensor_compare(struct fmt_archive *ar, const struct pl_sensor *s,
         return rc;
     sns_metric_rec_fill(&m, s->placed.calibrated, s->frame, 1, s->rec.label,
                         roi, &rec);
+    /* as seat-compare writes it: a series of this one frame */
+    struct cmp_series ser;
+    cmp_series_init(&ser, s->path, 1);
+    memcpy(rec.sensor, ser.sum.sensor, sizeof rec.sensor);
+    rec.time_s = s->rec.time_s;
+    cmp_series_add(&ser, &rec);
     *out = m;
     return ar ? fmt_archive_put_struct(ar, &sns_metric_schema, r->c.id, &rec,
                                        e)

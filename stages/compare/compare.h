@@ -42,6 +42,24 @@ struct cmp_roi {
 /* Parse "v0:v1" or "v0:v1,u0:u1" (metres); -1 if malformed or empty. */
 int cmp_roi_parse(const char *s, struct cmp_roi *out);
 
+/* Named regions of the ROI (docs/compare.md): its quadrants, left/right of
+ * the mid-line u = 0 and above/below the ROI's mid-height (the split of
+ * left_ and upper_).  A cell whose centre lies on a dividing line counts
+ * half (or a quarter) in each region it touches. */
+enum { CMP_LOWER_RIGHT, CMP_LOWER_LEFT, CMP_UPPER_RIGHT, CMP_UPPER_LEFT,
+       CMP_N_REGIONS };
+/* "lower_right", ... : the column-name stem of region k. */
+extern const char *const cmp_region_name[CMP_N_REGIONS];
+
+/* Contact-area thresholds, Pa: 5, 30 and 70 mmHg (0.67, 4.00, 9.33 kPa;
+ * docs/compare.md). */
+#define CMP_N_THRESH 3
+extern const double cmp_thresh_Pa[CMP_N_THRESH];
+
+/* Fewer cells than this in the ROI (or loaded by the simulation) and a
+ * comparison cannot mean much: a warning (cmp_warnings). */
+#define CMP_FEW_CELLS 8
+
 /* The figures of agreement (docs/compare.md).  "sim" values are Pa; "meas"
  * values are in the frame's units (Pa if calibrated, else raw counts), and
  * the relative errors and load_meas_N are NaN unless calibrated. */
@@ -64,7 +82,25 @@ struct cmp_metrics {
     double upper_sim, upper_meas;    /* share above the ROI's mid-height */
     double load_sim_N, load_meas;    /* sum of value x cell area (N if Pa) */
     double shift_u_m, shift_v_m;     /* registration shift of the frame */
+    size_t sim_cells;                /* ROI cells with simulated load > 0 */
+    int reg_edge;                    /* 1: the best shift lies on the edge
+                                        of the --register search range */
+    double share_sim[CMP_N_REGIONS], share_meas[CMP_N_REGIONS];
+    double region_peak_meas[CMP_N_REGIONS], region_mean_meas[CMP_N_REGIONS];
+    double area_above_sim_m2[CMP_N_THRESH];  /* cells with sim > threshold */
+    double area_above_meas_m2[CMP_N_THRESH]; /* NaN unless calibrated */
 };
+
+/* The area of cells whose value x[i] exceeds threshold, sum of a[i]. */
+double cmp_area_above(const double *x, const double *a, size_t n,
+                      double threshold);
+
+/* Why m (of a frame calibrated or not) cannot mean much, as a list
+ * separated by ';' into buf (empty: nothing to say): "few_cells" (fewer
+ * than CMP_FEW_CELLS cells in the ROI), "few_sim_cells" (fewer loaded by
+ * the simulation), "register_edge", "raw_counts".  Returns the length. */
+size_t cmp_warnings(const struct cmp_metrics *m, int calibrated, char *buf,
+                    size_t cap);
 
 /* Mean simulated pressure over every cell of f (cnt_rect_mean_Pa over the
  * cell rectangle shifted by (du, dv)), into sim[f->n]. */

@@ -4,6 +4,7 @@
 #include "compare.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_fit.h>
@@ -19,6 +20,90 @@ double cmp_spd_pct(const double *p, size_t n)
     if (!(pm != 0))
         return NAN;
     return 100.0 * gsl_stats_tss_m(p, 1, n, pm) / (4.0 * (double)n * pm * pm);
+}
+
+const char *const cmp_region_name[CMP_N_REGIONS] = {
+    "lower_right", "lower_left", "upper_right", "upper_left"};
+
+/* 5, 30, 70 mmHg at 133.322 Pa per mmHg */
+const double cmp_thresh_Pa[CMP_N_THRESH] = {5 * 133.322387415,
+                                            30 * 133.322387415,
+                                            70 * 133.322387415};
+
+double cmp_area_above(const double *x, const double *a, size_t n,
+                      double threshold)
+{
+    double area = 0;
+    for (size_t i = 0; i < n; i++)
+        if (x[i] > threshold)
+            area += a[i];
+    return area;
+}
+
+size_t cmp_warnings(const struct cmp_metrics *m, int calibrated, char *buf,
+                    size_t cap)
+{
+    size_t len = 0;
+    const char *why[4];
+    int n = 0;
+    if (m->cells < CMP_FEW_CELLS)
+        why[n++] = "few_cells";
+    if (m->sim_cells < CMP_FEW_CELLS)
+        why[n++] = "few_sim_cells";
+    if (m->reg_edge)
+        why[n++] = "register_edge";
+    if (!calibrated)
+        why[n++] = "raw_counts";
+    if (cap)
+        buf[0] = '\0';
+    for (int k = 0; k < n; k++) {
+        int w = snprintf(buf + len, cap > len ? cap - len : 0, "%s%s",
+                         k ? ";" : "", why[k]);
+        len += w > 0 ? (size_t)w : 0;
+    }
+    return len;
+}
+
+/* Weight of a coordinate x in the half above (upper = 1) or below the
+ * line at x0: 1, 0, or 0.5 on the line. */
+static double half(double x, double x0, int upper)
+{
+    if (x == x0)
+        return 0.5;
+    return (x > x0) == (upper != 0) ? 1.0 : 0.0;
+}
+
+/* The named regions of one map: shares of its load, and (meas only) the
+ * peak and mean of the cells in each region. */
+static void regions(const double *x, const double *a, const double *u,
+                    const double *v, size_t n, double v_mid, double *share,
+                    double *peak, double *mean)
+{
+    double load = 0, part[CMP_N_REGIONS] = {0}, sum[CMP_N_REGIONS] = {0};
+    double cnt[CMP_N_REGIONS] = {0};
+    for (int k = 0; k < CMP_N_REGIONS; k++)
+        if (peak)
+            peak[k] = -HUGE_VAL;
+    for (size_t i = 0; i < n; i++) {
+        load += x[i] * a[i];
+        for (int k = 0; k < CMP_N_REGIONS; k++) {
+            double w = half(u[i], 0, k & 1) * half(v[i], v_mid, k >> 1);
+            if (w == 0)
+                continue;
+            part[k] += w * x[i] * a[i];
+            sum[k] += x[i];
+            cnt[k] += 1;
+            if (peak)
+                peak[k] = fmax(peak[k], x[i]);
+        }
+    }
+    for (int k = 0; k < CMP_N_REGIONS; k++) {
+        share[k] = load != 0 ? part[k] / load : NAN;
+        if (peak && cnt[k] == 0)
+            peak[k] = NAN;
+        if (mean)
+            mean[k] = cnt[k] > 0 ? sum[k] / cnt[k] : NAN;
+    }
 }
 
 static double rel_err(double meas, double sim)
@@ -167,6 +252,20 @@ int cmp_metrics_compute(const struct cmp_frame *f, const double *sim,
     out->load_meas = m.load;
     out->shift_u_m = du_m;
     out->shift_v_m = dv_m;
+    out->sim_cells = 0;
+    for (size_t i = 0; i < c.n; i++)
+        out->sim_cells += c.s[i] > 0;
+    out->reg_edge = 0;
+    regions(c.s, c.a, c.u, c.v, c.n, v_mid, out->share_sim, NULL, NULL);
+    regions(c.m, c.a, c.u, c.v, c.n, v_mid, out->share_meas,
+            out->region_peak_meas, out->region_mean_meas);
+    for (int k = 0; k < CMP_N_THRESH; k++) {
+        out->area_above_sim_m2[k] =
+            cmp_area_above(c.s, c.a, c.n, cmp_thresh_Pa[k]);
+        out->area_above_meas_m2[k] =
+            f->calibrated ? cmp_area_above(c.m, c.a, c.n, cmp_thresh_Pa[k])
+                          : NAN;
+    }
     free(c.s);
     return 0;
 }

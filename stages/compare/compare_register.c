@@ -68,6 +68,8 @@ int cmp_compare(const struct seat_ellipse *el, size_t n_el,
             if (!found || r > best_r + 1e-12 ||
                 (fabs(r - best_r) <= 1e-12 && d < best_d)) {
                 *out = m;
+                out->reg_edge = (ku > 0 && (i == -ku || i == ku)) ||
+                                (kv > 0 && (j == -kv || j == kv));
                 best_r = r;
                 best_d = d;
                 found = 1;

@@ -12,13 +12,15 @@
 #include "atomic.h"
 #include "cli.h"
 #include "compare.h"
+#include "compare_series.h"
 #include "schema.h"
 #include "sensor.h"
 #include "stream.h"
 
 static const char usage[] =
-    "usage: seat-compare --sensor FILE [--roi V0:V1[,U0:U1]] [--frames A[:B]]\n"
-    "                    [--mean] [--pad N] [--register R[:STEP]] [--show]\n"
+    "usage: seat-compare --sensor FILE... [--sensor-list FILE] [--roi V0:V1[,U0:U1]]\n"
+    "                    [--frames A[:B]] [--mean] [--pad N] [--register R[:STEP]]\n"
+    "                    [--show] [--rate HZ] [--summary]\n"
     "                    [placement and reader options] [-o FILE] [INPUT]\n"
     "Compare each case's simulated backrest pressure (its `ellipse` records)\n"
     "with recorded pressure-mat frames, writing one `metric` record per case,\n"
@@ -28,7 +30,9 @@ static const char usage[] =
     "                       discrete-sensor log (with --layout), a matrix\n"
     "                       CSV or PoPu JSON (with --pitch), or an archive\n"
     "                       (the frames of its /sensor); recognised from\n"
-    "                       the content\n"
+    "                       the content; give it again for more\n"
+    "                       recordings (each is compared in turn)\n"
+    "      --sensor-list FILE  more recordings, one path a line (# comments)\n"
     "  -r, --roi V0:V1[,U0:U1]  region of interest on the backrest, m: v\n"
     "                       (height) and optionally u (lateral, + left);\n"
     "                       a cell is in it when its centre is (default\n"
@@ -40,6 +44,11 @@ static const char usage[] =
     "                       in steps of STEP m (default: the frame's pitch,\n"
     "                       5 mm for discrete sensors); report the best\n"
     "                       (highest correlation) and the figures there\n"
+    "      --rate HZ        frames per second of a recording whose file\n"
+    "                       gives no time: time_s = (frame - 1) / HZ\n"
+    "      --summary        after each case's metric records, one `summary`\n"
+    "                       record per recording and pad: the means over\n"
+    "                       its frames, the integrals and the path\n"
     "      --show           print simulated and measured maps side by side,\n"
     "                       the ROI outlined, to standard error\n"
     "Placement (default: the file's first row at the top, centred on the\n"
@@ -62,12 +71,23 @@ static const char usage[] =
     "spd_meas_pct, r, gain (calibrated) or gain_raw_per_Pa, nrmse,\n"
     "peak_dist_m, cop_u/v_sim/meas_m, cop_offset_m, area_sim/meas_m2,\n"
     "contrast_sim/meas, left_sim/meas, upper_sim/meas, load_sim_N,\n"
-    "load_meas_N or load_meas_raw_m2 (docs/compare.md).\n"
+    "load_meas_N or load_meas_raw_m2, then sensor, time_s, warning,\n"
+    "sim_cells, share_REGION_sim/meas, peak/mean_REGION_meas_Pa (REGION:\n"
+    "lower_right, lower_left, upper_right, upper_left), area_sim/meas_5mmHg_m2\n"
+    "(also 30mmHg, 70mmHg), pti_mean/peak_meas_Pa_s, cop_path_meas_m\n"
+    "(docs/compare.md).  A comparison that cannot mean much (fewer than 8\n"
+    "cells in the region or loaded by the simulation, a registration optimum\n"
+    "on the edge of its range, a mat in raw counts) says so in `warning` and\n"
+    "in one line on standard error per case and recording.\n"
     "Exit status: 0 ok, 64 usage, 65 bad data or a case that could not be\n"
     "compared (an error record), 66 no input, 74 I/O error.\n";
 
 struct opts {
-    const char *sensor, *layout, *place, *in, *out, *roi_text;
+    const char **sensor; /* the recordings, n_sensor of them */
+    size_t n_sensor;
+    double rate_Hz;      /* 0: none given */
+    int summary;
+    const char *layout, *place, *in, *out, *roi_text;
     struct sns_options so;
     struct sns_place pl;
     struct cmp_roi roi;
@@ -88,13 +108,60 @@ static void register_arg(const char *s, struct cmp_register *r)
         colon ? cli_opt_double(colon + 1, "--register step", 1e-4, 1) : NAN;
 }
 
+static void add_sensor(struct opts *o, const char *path)
+{
+    const char **p = realloc(o->sensor, (o->n_sensor + 1) * sizeof *p);
+    if (p == NULL) {
+        cli_warn("out of memory");
+        exit(err_status(ERR_NOMEM));
+    }
+    o->sensor = p;
+    o->sensor[o->n_sensor++] = path;
+}
+
+/* --sensor-list FILE: a path a line; blank lines and # comments skipped.
+ * The paths stay allocated until exit. */
+static void sensor_list(struct opts *o, const char *list)
+{
+    FILE *f = fopen(list, "r");
+    if (f == NULL) {
+        cli_warn("--sensor-list: cannot open %s", list);
+        exit(err_status(ERR_NOINPUT));
+    }
+    char *line = NULL;
+    size_t cap = 0;
+    ssize_t len;
+    while ((len = getline(&line, &cap, f)) > 0) {
+        while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
+            line[--len] = '\0';
+        if (len == 0 || line[0] == '#')
+            continue;
+        char *path = strdup(line);
+        if (path == NULL) {
+            cli_warn("out of memory");
+            exit(err_status(ERR_NOMEM));
+        }
+        add_sensor(o, path);
+    }
+    int bad = ferror(f);
+    free(line);
+    fclose(f);
+    if (bad) {
+        cli_warn("--sensor-list: cannot read %s", list);
+        exit(err_status(ERR_IO));
+    }
+}
+
 static void parse(int argc, char **argv, struct opts *o)
 {
-    enum { O_FRAMES = 256, O_MEAN, O_PAD, O_REG, O_SHOW, O_PLACE, O_U0, O_V0,
+    enum { O_FRAMES = 256, O_LIST, O_RATE, O_SUMMARY, O_MEAN, O_PAD, O_REG, O_SHOW, O_PLACE, O_U0, O_V0,
            O_UP, O_MIRROR, O_CAL, O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
            O_LABEL };
     static const struct option lo[] = {
         {"sensor", required_argument, NULL, 's'},
+        {"sensor-list", required_argument, NULL, O_LIST},
+        {"rate", required_argument, NULL, O_RATE},
+        {"summary", no_argument, NULL, O_SUMMARY},
         {"roi", required_argument, NULL, 'r'},
         {"frames", required_argument, NULL, O_FRAMES},
         {"mean", no_argument, NULL, O_MEAN},
@@ -135,7 +202,11 @@ static void parse(int argc, char **argv, struct opts *o)
             continue;
         }
         switch (c) {
-        case 's': o->sensor = optarg; break;
+        case 's': add_sensor(o, optarg); break;
+        case O_LIST: sensor_list(o, optarg); break;
+        case O_RATE: o->rate_Hz = cli_opt_double(optarg, "--rate", 1e-6, 1e6);
+                     break;
+        case O_SUMMARY: o->summary = 1; break;
         case 'r':
             if (cmp_roi_parse(optarg, &o->roi) != 0)
                 cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 "
@@ -173,7 +244,7 @@ static void parse(int argc, char **argv, struct opts *o)
             cli_usage_error("one INPUT only (or -i FILE)");
         o->in = argv[optind];
     }
-    if (o->sensor == NULL)
+    if (o->n_sensor == 0)
         cli_usage_error("--sensor FILE is required");
     if (o->in && strcmp(o->in, "-") != 0 && cli_is_hdf5(o->in))
         cli_usage_error("%s is an archive: seat-convert it to a stream", o->in);
@@ -196,27 +267,11 @@ static void parse(int argc, char **argv, struct opts *o)
         o->pl.Pa_per_count = cal;
 }
 
-/* No v0 given: a grid mat's middle goes to the middle of the ROI's height
- * (the ROI clipped to the backrest, 0-0.5 m: the paper's height axis); a
- * discrete layout stays where its file puts it. */
-#define CMP_BACKREST_H_M 0.5
-static int centre_on_roi(struct opts *o, struct sns_source *src,
-                         struct err *e)
-{
-    const struct sns_frame *f;
-    int rc = sns_read(src, 0, 1, &f, e);
-    if (rc || f->layout) {
-        o->pl.v0_m = 0;
-        return rc;
-    }
-    o->pl.v0_m = sns_place_centre_v0_m(f, o->pl.up, o->roi.v0_m, o->roi.v1_m,
-                                       CMP_BACKREST_H_M);
-    return 0;
-}
-
 /* The frames to compare: one placed frame per (selected frame, pad), read
  * on demand; with --mean, their cell-by-cell mean per pad, made once. */
 struct frames {
+    const char *sensor;
+    struct sns_place pl;     /* o->pl, centred on the ROI for this file */
     struct sns_source *src;
     size_t *index;   /* selected frame indices */
     size_t n;
@@ -224,6 +279,25 @@ struct frames {
     struct cmp_frame *mean; /* per pad, --mean only */
     long mean_first, mean_last;
 };
+
+/* No v0 given: a grid mat's middle goes to the middle of the ROI's height
+ * (the ROI clipped to the backrest, 0-0.5 m: the paper's height axis); a
+ * discrete layout stays where its file puts it. */
+#define CMP_BACKREST_H_M 0.5
+static int centre_on_roi(const struct opts *o, struct frames *fr,
+                         struct err *e)
+{
+    const struct sns_frame *f;
+    int rc = sns_read(fr->src, 0, 1, &f, e);
+    if (rc || f->layout) {
+        fr->pl.v0_m = 0;
+        return rc;
+    }
+    fr->pl.v0_m = sns_place_centre_v0_m(f, fr->pl.up, o->roi.v0_m,
+                                        o->roi.v1_m, CMP_BACKREST_H_M);
+    return 0;
+}
+
 
 static int select_frames(const struct opts *o, struct frames *fr,
                          struct err *e)
@@ -240,25 +314,34 @@ static int select_frames(const struct opts *o, struct frames *fr,
     if (fr->n == 0)
         return err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
                        "numbered so (its frames are %ld to %ld)", o->first,
-                       o->last, o->sensor, sns_frame_number(fr->src, 0),
+                       o->last, fr->sensor, sns_frame_number(fr->src, 0),
                        sns_frame_number(fr->src, n - 1));
     if (o->pad > sns_n_pads(fr->src))
         return err_set(e, ERR_USAGE, "--pad %d: %s has %d pad(s)", o->pad,
-                       o->sensor, sns_n_pads(fr->src));
+                       fr->sensor, sns_n_pads(fr->src));
     return 0;
 }
 
+/* One frame's number, label and time (the file's, else from --rate). */
+struct frame_id {
+    long number;
+    char label[48];
+    double time_s;
+};
+
 static int place(const struct opts *o, struct frames *fr, size_t k, int pad,
-                 struct cmp_frame *out, long *number, char *label,
-                 struct err *e)
+                 struct cmp_frame *out, struct frame_id *id, struct err *e)
 {
     const struct sns_frame *f;
     int rc = sns_read(fr->src, fr->index[k], pad, &f, e);
     if (rc == 0)
-        rc = sns_place_frame(&o->pl, f, out, e);
+        rc = sns_place_frame(&fr->pl, f, out, e);
     if (rc == 0) {
-        *number = f->frame;
-        snprintf(label, 32, "%s", f->label);
+        id->number = f->frame;
+        snprintf(id->label, sizeof id->label, "%s", f->label);
+        id->time_s = f->time_s;
+        if (isnan(id->time_s) && o->rate_Hz > 0)
+            id->time_s = (double)(f->frame - 1) / o->rate_Hz;
     }
     return rc;
 }
@@ -271,18 +354,17 @@ static int make_means(const struct opts *o, struct frames *fr, struct err *e)
         return err_set(e, ERR_NOMEM, "out of memory");
     fr->mean_first = sns_frame_number(fr->src, fr->index[0]);
     fr->mean_last = sns_frame_number(fr->src, fr->index[fr->n - 1]);
-    char label[32];
-    long num;
+    struct frame_id id;
     for (int p = 1; p <= pads; p++) {
         struct cmp_frame *m = &fr->mean[p - 1];
         cmp_frame_init(m);
-        int rc = place(o, fr, 0, p, m, &num, label, e);
+        int rc = place(o, fr, 0, p, m, &id, e);
         for (size_t k = 1; k < fr->n && rc == 0; k++) {
-            if ((rc = place(o, fr, k, p, &fr->cur, &num, label, e)) != 0)
+            if ((rc = place(o, fr, k, p, &fr->cur, &id, e)) != 0)
                 break;
             if (fr->cur.n != m->n)
                 return err_set(e, ERR_DATA, "--mean: frame %ld has %zu cells, "
-                               "frame %ld has %zu", num, fr->cur.n,
+                               "frame %ld has %zu", id.number, fr->cur.n,
                                fr->mean_first, m->n);
             for (size_t i = 0; i < m->n; i++)
                 m->cell[i].value += fr->cur.cell[i].value;
@@ -297,7 +379,7 @@ static int make_means(const struct opts *o, struct frames *fr, struct err *e)
 
 static void frames_free(struct frames *fr)
 {
-    if (fr->mean)
+    if (fr->mean && fr->src)
         for (int p = 0; p < sns_n_pads(fr->src); p++)
             cmp_frame_free(&fr->mean[p]);
     free(fr->mean);
@@ -352,16 +434,17 @@ static void show(const struct cmp_frame *f, const struct seat_ellipse *el,
 
 struct run {
     const struct opts *o;
-    struct frames fr;
+    struct frames *fr;    /* one per recording */
     struct fmt_writer *wr;
     int failed;
 };
 
 static int one(struct run *ru, const char *case_id,
                const struct seat_ellipse *el, size_t n_el,
-               const struct cmp_frame *f, long frame, int pad,
-               const char *label, struct err *e)
+               const struct cmp_frame *f, const struct frame_id *id, int pad,
+               struct cmp_series *ser, struct err *e)
 {
+    long frame = id->number;
     const struct opts *o = ru->o;
     struct cmp_metrics m;
     struct err ce = ERR_INIT;
@@ -376,11 +459,62 @@ static int one(struct run *ru, const char *case_id,
         return fmt_error_write(ru->wr, case_id, "compare", msg, e);
     }
     struct sns_metric_rec r;
-    sns_metric_rec_fill(&m, f->calibrated, frame, pad, label, o->roi_text, &r);
+    sns_metric_rec_fill(&m, f->calibrated, frame, pad, id->label, o->roi_text,
+                        &r);
+    snprintf(r.sensor, sizeof r.sensor, "%s", ser->sum.sensor);
+    r.time_s = id->time_s;
+    cmp_series_add(ser, &r);
     if (o->show)
         show(f, el, n_el, &o->roi, &m, case_id, frame, pad);
     return fmt_schema_write(ru->wr, &sns_metric_schema, case_id, &r, 0, NULL,
                             NULL, e);
+}
+
+/* The end of one series: its warning line and its summary record. */
+static int end_series(struct run *ru, const char *case_id,
+                      const struct cmp_series *ser, struct err *e)
+{
+    struct cmp_summary_rec sum;
+    cmp_series_summary(ser, &sum);
+    if (sum.warned_frames)
+        cli_warn("warning: case %s, %s pad %d: %s in %d of %d frame(s): the "
+                 "comparison cannot mean much there (docs/compare.md)",
+                 case_id, sum.sensor, sum.pad, sum.warning, sum.warned_frames,
+                 sum.frames);
+    if (!ru->o->summary || sum.frames == 0)
+        return 0;
+    return fmt_schema_write(ru->wr, &cmp_summary_schema, case_id, &sum, 0,
+                            NULL, NULL, e);
+}
+
+/* A case against every selected frame (or the mean) of one recording. */
+static int compare_recording(struct run *ru, struct frames *fr,
+                             const char *id, const struct seat_ellipse *el,
+                             size_t n_el, struct err *e)
+{
+    const struct opts *o = ru->o;
+    int rc = 0, pads = sns_n_pads(fr->src);
+    for (int p = 1; p <= pads && rc == 0; p++) {
+        if (o->pad && p != o->pad)
+            continue;
+        static struct cmp_series ser;
+        cmp_series_init(&ser, fr->sensor, p);
+        if (o->mean) {
+            struct frame_id fid = {fr->mean_first, "", NAN};
+            snprintf(fid.label, sizeof fid.label, "mean %ld:%ld",
+                     fr->mean_first, fr->mean_last);
+            rc = one(ru, id, el, n_el, &fr->mean[p - 1], &fid, p, &ser, e);
+        }
+        for (size_t k = 0; !o->mean && k < fr->n && rc == 0; k++) {
+            struct frame_id fid;
+            if ((rc = place(o, fr, k, p, &fr->cur, &fid, e)))
+                break;
+            rc = one(ru, id, el, n_el, &fr->cur, &fid, p, &ser, e);
+        }
+        if (rc == 0)
+            rc = end_series(ru, id, &ser, e);
+    }
+    return rc;
 }
 
 static int compare_case(struct run *ru, const struct fmt_group *g,
@@ -403,26 +537,8 @@ static int compare_case(struct run *ru, const struct fmt_group *g,
     }
     if (n_el == 0 && fmt_group_find(g, "error"))
         return 0; /* upstream failed this case: its error record went on */
-    int pads = sns_n_pads(ru->fr.src);
-    for (int p = 1; p <= pads && rc == 0; p++) {
-        if (o->pad && p != o->pad)
-            continue;
-        if (o->mean) {
-            char label[48];
-            snprintf(label, sizeof label, "mean %ld:%ld", ru->fr.mean_first,
-                     ru->fr.mean_last);
-            rc = one(ru, id, el, n_el, &ru->fr.mean[p - 1], ru->fr.mean_first,
-                     p, label, e);
-            continue;
-        }
-        for (size_t k = 0; k < ru->fr.n && rc == 0; k++) {
-            long num;
-            char label[32];
-            if ((rc = place(o, &ru->fr, k, p, &ru->fr.cur, &num, label, e)))
-                break;
-            rc = one(ru, id, el, n_el, &ru->fr.cur, num, p, label, e);
-        }
-    }
+    for (size_t s = 0; s < o->n_sensor && rc == 0; s++)
+        rc = compare_recording(ru, &ru->fr[s], id, el, n_el, e);
     return rc;
 }
 
@@ -450,14 +566,15 @@ static int run(struct run *ru, int argc, char **argv, struct err *e)
         (rc = fmt_writer_open(&ru->wr, out, out_name, e)) != 0 ||
         (rc = fmt_writer_provenance(ru->wr, SEAT_VERSION, argc, argv, e)) != 0)
         goto done;
-    if (sns_skipped(ru->fr.src) > 0) { /* nothing dropped silently */
-        char msg[4400];
-        snprintf(msg, sizeof msg, " seat-compare: skipped %ld line(s) at the "
-                 "start of %s (incomplete)", sns_skipped(ru->fr.src),
-                 sns_name(ru->fr.src));
-        if ((rc = fmt_writer_comment(ru->wr, msg, e)) != 0)
-            goto done;
-    }
+    for (size_t s = 0; s < o->n_sensor; s++)
+        if (sns_skipped(ru->fr[s].src) > 0) { /* nothing dropped silently */
+            char msg[4400];
+            snprintf(msg, sizeof msg, " seat-compare: skipped %ld line(s) at "
+                     "the start of %s (incomplete)",
+                     sns_skipped(ru->fr[s].src), sns_name(ru->fr[s].src));
+            if ((rc = fmt_writer_comment(ru->wr, msg, e)) != 0)
+                goto done;
+        }
     int got;
     while ((got = fmt_group_next(rd, ru->wr, &g, e)) == 1)
         if ((rc = compare_case(ru, &g, e)) != 0)
@@ -479,6 +596,26 @@ done:
     return rc;
 }
 
+/* Open one recording, place it and select its frames. */
+static int open_recording(struct opts *o, struct frames *fr,
+                          const char *path, struct err *e)
+{
+    fr->sensor = path;
+    fr->pl = o->pl;
+    cmp_frame_init(&fr->cur);
+    int rc = sns_open(&fr->src, path, &o->so, e);
+    if (rc == 0 && isnan(fr->pl.v0_m))
+        rc = centre_on_roi(o, fr, e);
+    if (rc == 0 && o->use_reg && isnan(o->reg.step_u_m) &&
+        sns_format_of(fr->src) == SNS_DISCRETE)
+        o->reg.step_u_m = o->reg.step_v_m = 0.005; /* discrete: no pitch */
+    if (rc == 0)
+        rc = select_frames(o, fr, e);
+    if (rc == 0 && o->mean)
+        rc = make_means(o, fr, e);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     struct opts o;
@@ -495,27 +632,28 @@ int main(int argc, char **argv)
     o.last = 0;
     parse(argc, argv, &o);
     fmt_units_register(&sns_metric_schema);
+    fmt_units_register(&cmp_summary_schema);
     if (o.layout && sns_layout_load(o.layout, &lay, &e) != 0)
         return cli_report(&e);
     o.so.layout = lay;
     struct run ru;
     memset(&ru, 0, sizeof ru);
     ru.o = &o;
-    cmp_frame_init(&ru.fr.cur);
-    int rc = sns_open(&ru.fr.src, o.sensor, &o.so, &e);
-    if (rc == 0 && isnan(o.pl.v0_m))
-        rc = centre_on_roi(&o, ru.fr.src, &e);
-    if (rc == 0 && o.use_reg && isnan(o.reg.step_u_m) &&
-        sns_format_of(ru.fr.src) == SNS_DISCRETE)
-        o.reg.step_u_m = o.reg.step_v_m = 0.005; /* discrete: no pitch */
-    if (rc == 0)
-        rc = select_frames(&o, &ru.fr, &e);
-    if (rc == 0 && o.mean)
-        rc = make_means(&o, &ru.fr, &e);
+    ru.fr = calloc(o.n_sensor, sizeof *ru.fr);
+    if (ru.fr == NULL)
+    {
+        err_set(&e, ERR_NOMEM, "out of memory");
+        return cli_report(&e);
+    }
+    int rc = 0;
+    for (size_t s = 0; s < o.n_sensor && rc == 0; s++)
+        rc = open_recording(&o, &ru.fr[s], o.sensor[s], &e);
     if (rc == 0)
         rc = run(&ru, argc, argv, &e);
-    if (ru.fr.src)
-        frames_free(&ru.fr);
+    for (size_t s = 0; s < o.n_sensor; s++)
+        frames_free(&ru.fr[s]);
+    free(ru.fr);
+    free(o.sensor);
     sns_layout_free(lay);
     if (rc != 0)
         return cli_report(&e);

@@ -4,4 +4,4 @@
 # empty.  Numbers rounded to 6 digits.
 cd "$CASE_DIR" && seat-compare --sensor frame.csv --pitch 0.02 --v0 0 \
     --roi 0.08:0.2 --frames 1 --show -i lumbar.csv |
-    awk -F, -v OFS=, '/^metric/{for(i=7;i<=NF;i++) if ($i != "") $i = sprintf("%.6g", $i)} {print}'
+    awk -F, -v OFS=, '/^metric/{for(i=7;i<=NF;i++) if ($i ~ /^[-+.0-9]/) $i = sprintf("%.6g", $i)} {print}'
