@@ -148,6 +148,14 @@ static void write_panel(FILE *gp, const char *name, size_t k,
     fprintf(gp, "\nset xrange [%g:%g]\nset yrange [%g:%g]\n", ax[0], ax[1],
             ax[2], ax[3]);
     gp_regions(gp);
+    if (p[k].note) {
+        fputs("set label ", gp);
+        fmt_gp_str(gp, p[k].note);
+        fputs(" at graph 0, graph -0.2 left front font ',10'\n"
+              "set bmargin 7\n", gp);
+    } else {
+        fputs("unset bmargin\n", gp);
+    }
     if (p[k].mark_lumbar)
         fprintf(gp, "set object 1 rect from %g,%g to %g,%g front "
                 "fs empty border lc rgb '#000000' lw 3 dt 1\n"
@@ -163,7 +171,11 @@ static void write_panel(FILE *gp, const char *name, size_t k,
         fprintf(gp, "set cblabel 'pressure (kPa)'\n"
                 "plot '%s-%zu.dat' using 1:2:3 with image\n", name, k + 1);
     } else {
-        fputs("set cbrange [0:*]\nset cblabel ", gp);
+        if (p[k].cb_hi > p[k].cb_lo)
+            fprintf(gp, "set cbrange [%.9g:%.9g]\nset cblabel ", p[k].cb_lo,
+                    p[k].cb_hi);
+        else
+            fputs("set cbrange [0:*]\nset cblabel ", gp);
         fmt_gp_str(gp, p[k].units);
         /* outline discrete sensors; a dense mat's cells stay plain */
         fprintf(gp, "\nset style fill solid 1.0 %s\n"
@@ -191,9 +203,10 @@ static int draw(struct fmt_gp *gp, const char *dir, const char *name,
     return fmt_gp_keep(gp, data, e);
 }
 
-static int fig_maps(struct fmt_gp *gp, const char *dir, const char *name,
-                    const char *title, const struct pl_panel *p, size_t n,
-                    struct err *e)
+/* Open the figure and write its panels' data and script. */
+static int fig_maps_script(struct fmt_gp *gp, const char *name,
+                           const char *title, const struct pl_panel *p,
+                           size_t n, struct err *e)
 {
     double peak_kPa = 0;
     int rc;
@@ -217,7 +230,31 @@ static int fig_maps(struct fmt_gp *gp, const char *dir, const char *name,
     for (size_t k = 0; k < n; k++)
         write_panel(gp->script, name, k, p, n, peak_kPa);
     fputs("unset multiplot\n", gp->script);
-    return draw(gp, dir, name, e);
+    return 0;
+}
+
+static int fig_maps(struct fmt_gp *gp, const char *dir, const char *name,
+                    const char *title, const struct pl_panel *p, size_t n,
+                    struct err *e)
+{
+    int rc = fig_maps_script(gp, name, title, p, n, e);
+    return rc ? rc : draw(gp, dir, name, e);
+}
+
+int pl_fig_maps_png(const char *png_path, const char *data_dir,
+                    const char *name, const char *title,
+                    const struct pl_panel *p, size_t n, struct err *e)
+{
+    struct fmt_gp gp;
+    int rc = fig_maps_script(&gp, name, title, p, n, e);
+    if (rc == 0 && data_dir)
+        rc = mkdir_p(data_dir, e);
+    if (rc == 0)
+        rc = fmt_gp_draw(&gp, png_path, e);
+    if (rc == 0 && data_dir)
+        rc = fmt_gp_keep(&gp, data_dir, e);
+    fmt_gp_close(&gp);
+    return rc;
 }
 
 int pl_fig_maps(const char *dir, const char *name, const char *title,

@@ -25,6 +25,9 @@ struct pl_panel {
     const char *units;        /* colour bar label of a rectangle panel */
     int own_scale;            /* 1: its own colour range */
     int mark_lumbar;          /* 1: draw the 0.08-0.2 m box */
+    double cb_lo, cb_hi;      /* rectangle panels: colour range when
+                                 cb_hi > cb_lo (else 0 to their peak) */
+    const char *note;         /* a line of text under the panel, or NULL */
 };
 
 /* Write DIR/NAME.png with the panels side by side, then its script and
@@ -35,6 +38,13 @@ struct pl_panel {
  * gnuplot failed). */
 int pl_fig_maps(const char *dir, const char *name, const char *title,
                 const struct pl_panel *p, size_t n, struct err *e);
+
+/* The same figure at png_path (any name; the script and data take the
+ * fixed name NAME), its script and data kept in data_dir when that is not
+ * NULL (NAME.gp, NAME-K.dat). */
+int pl_fig_maps_png(const char *png_path, const char *data_dir,
+                    const char *name, const char *title,
+                    const struct pl_panel *p, size_t n, struct err *e);
 
 /* The recline sweep: for n_post postures (names), n_rec angles, the series
  * peak_kPa[k][i], area_cm2[k][i] and load_N[k][seg-1][i] (NaN: a failed

@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "compare.h"
 #include "compare_series.h"
+#include "pl_compare_fig.h"
 #include "schema.h"
 #include "sensor.h"
 #include "stream.h"
@@ -20,7 +21,8 @@
 static const char usage[] =
     "usage: seat-compare --sensor FILE... [--sensor-list FILE] [--roi V0:V1[,U0:U1]]\n"
     "                    [--frames A[:B]] [--mean] [--pad N] [--register R[:STEP]]\n"
-    "                    [--show] [--rate HZ] [--summary]\n"
+    "                    [--show] [--rate HZ] [--summary] [--png FILE]\n"
+    "                    [--series-png FILE] [--png-data DIR]\n"
     "                    [placement and reader options] [-o FILE] [INPUT]\n"
     "Compare each case's simulated backrest pressure (its `ellipse` records)\n"
     "with recorded pressure-mat frames, writing one `metric` record per case,\n"
@@ -49,6 +51,14 @@ static const char usage[] =
     "      --summary        after each case's metric records, one `summary`\n"
     "                       record per recording and pad: the means over\n"
     "                       its frames, the integrals and the path\n"
+    "      --png FILE       draw the first comparison (case, recording, pad,\n"
+    "                       frame) as a PNG: recorded, simulated, simulated\n"
+    "                       sampled at the sensors and recorded minus\n"
+    "                       sampled, on one scale, the figures printed on it\n"
+    "      --series-png FILE  draw the first series (case, recording, pad)\n"
+    "                       over time: r, gain, left shares, centre of\n"
+    "                       pressure, the recording's labels shaded\n"
+    "      --png-data DIR   keep the figures' gnuplot scripts and data there\n"
     "      --show           print simulated and measured maps side by side,\n"
     "                       the ROI outlined, to standard error\n"
     "Placement (default: the file's first row at the top, centred on the\n"
@@ -87,6 +97,7 @@ struct opts {
     size_t n_sensor;
     double rate_Hz;      /* 0: none given */
     int summary;
+    const char *png, *png_data, *series_png; /* figures, or NULL */
     const char *layout, *place, *in, *out, *roi_text;
     struct sns_options so;
     struct sns_place pl;
@@ -154,7 +165,8 @@ static void sensor_list(struct opts *o, const char *list)
 
 static void parse(int argc, char **argv, struct opts *o)
 {
-    enum { O_FRAMES = 256, O_LIST, O_RATE, O_SUMMARY, O_MEAN, O_PAD, O_REG, O_SHOW, O_PLACE, O_U0, O_V0,
+    enum { O_FRAMES = 256, O_LIST, O_RATE, O_SUMMARY, O_PNG, O_PNG_DATA,
+           O_SERIES_PNG, O_MEAN, O_PAD, O_REG, O_SHOW, O_PLACE, O_U0, O_V0,
            O_UP, O_MIRROR, O_CAL, O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
            O_LABEL };
     static const struct option lo[] = {
@@ -168,6 +180,9 @@ static void parse(int argc, char **argv, struct opts *o)
         {"pad", required_argument, NULL, O_PAD},
         {"register", required_argument, NULL, O_REG},
         {"show", no_argument, NULL, O_SHOW},
+        {"png", required_argument, NULL, O_PNG},
+        {"png-data", required_argument, NULL, O_PNG_DATA},
+        {"series-png", required_argument, NULL, O_SERIES_PNG},
         {"place", required_argument, NULL, O_PLACE},
         {"u0", required_argument, NULL, O_U0},
         {"v0", required_argument, NULL, O_V0},
@@ -218,6 +233,9 @@ static void parse(int argc, char **argv, struct opts *o)
         case O_PAD: o->pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
         case O_REG: register_arg(optarg, &o->reg); o->use_reg = 1; break;
         case O_SHOW: o->show = 1; break;
+        case O_PNG: o->png = optarg; break;
+        case O_PNG_DATA: o->png_data = optarg; break;
+        case O_SERIES_PNG: o->series_png = optarg; break;
         case O_PLACE: o->place = optarg; break;
         case O_U0: u0 = cli_opt_double(optarg, "--u0", -10, 10); break;
         case O_V0: v0 = cli_opt_double(optarg, "--v0", -10, 10); break;
@@ -435,9 +453,52 @@ static void show(const struct cmp_frame *f, const struct seat_ellipse *el,
 struct run {
     const struct opts *o;
     struct frames *fr;    /* one per recording */
+    int png_done;         /* --png drawn */
+    int series_state;     /* --series-png: 0 not yet, 1 collecting, 2 drawn */
+    struct pl_series_point *pt;
+    size_t n_pt, cap_pt;
     struct fmt_writer *wr;
     int failed;
 };
+
+static int add_point(struct run *ru, const struct sns_metric_rec *r,
+                     int calibrated, struct err *e)
+{
+    if (ru->n_pt == ru->cap_pt) {
+        size_t cap = ru->cap_pt ? 2 * ru->cap_pt : 256;
+        struct pl_series_point *p = realloc(ru->pt, cap * sizeof *p);
+        if (p == NULL)
+            return err_set(e, ERR_NOMEM, "out of memory");
+        ru->pt = p;
+        ru->cap_pt = cap;
+    }
+    struct pl_series_point *p = &ru->pt[ru->n_pt++];
+    p->t = isnan(r->time_s) ? (double)r->frame : r->time_s;
+    p->r = r->r;
+    p->gain = calibrated ? r->gain : r->gain_raw_per_Pa;
+    p->left_sim = r->left_sim;
+    p->left_meas = r->left_meas;
+    p->cop_u_m = r->cop_u_meas_m;
+    p->cop_v_m = r->cop_v_meas_m;
+    snprintf(p->label, sizeof p->label, "%s", r->label);
+    return 0;
+}
+
+/* --series-png: draw the series collected (the first one). */
+static int draw_series(struct run *ru, const char *case_id,
+                       const struct cmp_series *ser, struct err *e)
+{
+    ru->series_state = 2;
+    if (ru->n_pt == 0)
+        return 0;
+    char title[512];
+    snprintf(title, sizeof title, "case %s, %s pad %d, frames %d to %d",
+             case_id, ser->sum.sensor, ser->sum.pad, ser->sum.first_frame,
+             ser->sum.last_frame);
+    int timed = !isnan(ser->sum.time0_s);
+    return pl_series_png(ru->o->series_png, ru->o->png_data, title,
+                         timed ? "time (s)" : "frame", ru->pt, ru->n_pt, e);
+}
 
 static int one(struct run *ru, const char *case_id,
                const struct seat_ellipse *el, size_t n_el,
@@ -464,6 +525,18 @@ static int one(struct run *ru, const char *case_id,
     snprintf(r.sensor, sizeof r.sensor, "%s", ser->sum.sensor);
     r.time_s = id->time_s;
     cmp_series_add(ser, &r);
+    int rc = 0;
+    if (o->png && !ru->png_done) {
+        char title[512];
+        snprintf(title, sizeof title, "case %s, %s frame %ld pad %d", case_id,
+                 ser->sum.sensor, frame, pad);
+        ru->png_done = 1;
+        rc = pl_compare_png(o->png, o->png_data, title, el, n_el, f, &m, e);
+    }
+    if (rc == 0 && ru->series_state == 1)
+        rc = add_point(ru, &r, f->calibrated, e);
+    if (rc)
+        return rc;
     if (o->show)
         show(f, el, n_el, &o->roi, &m, case_id, frame, pad);
     return fmt_schema_write(ru->wr, &sns_metric_schema, case_id, &r, 0, NULL,
@@ -499,6 +572,8 @@ static int compare_recording(struct run *ru, struct frames *fr,
             continue;
         static struct cmp_series ser;
         cmp_series_init(&ser, fr->sensor, p);
+        if (o->series_png && ru->series_state == 0)
+            ru->series_state = 1;
         if (o->mean) {
             struct frame_id fid = {fr->mean_first, "", NAN};
             snprintf(fid.label, sizeof fid.label, "mean %ld:%ld",
@@ -513,6 +588,8 @@ static int compare_recording(struct run *ru, struct frames *fr,
         }
         if (rc == 0)
             rc = end_series(ru, id, &ser, e);
+        if (rc == 0 && ru->series_state == 1)
+            rc = draw_series(ru, id, &ser, e);
     }
     return rc;
 }
@@ -652,6 +729,7 @@ int main(int argc, char **argv)
         rc = run(&ru, argc, argv, &e);
     for (size_t s = 0; s < o.n_sensor; s++)
         frames_free(&ru.fr[s]);
+    free(ru.pt);
     free(ru.fr);
     free(o.sensor);
     sns_layout_free(lay);
