@@ -152,11 +152,17 @@ static void shifted(void)
     CHECK_NEAR(m.r, 1.0, 1e-12, 0);
     CHECK_NEAR(m.gain, 1.0, 1e-12, 0);
     CHECK_NEAR(m.peak_dist_m, 0.0, 0, 1e-12);
-    /* a shift beyond the searched range is not found */
+    CHECK(m.reg_edge == 0); /* 2 DU inside +- 0.02 m */
+    /* a shift beyond the searched range is not found: the best lies on
+     * the edge of the range, and that is said */
     struct cmp_register small = {DU, DU, NAN, NAN};
     CHECK(cmp_compare(el, 2, &f, &band, &small, &m, &e) == 0);
     CHECK_NEAR(m.shift_u_m, DU, 1e-12, 0);
     CHECK(m.r < 1.0 - 1e-6);
+    CHECK(m.reg_edge == 1);
+    char why[64];
+    cmp_warnings(&m, 1, why, sizeof why);
+    CHECK(strcmp(why, "register_edge") == 0);
     cmp_frame_free(&f);
 }
 
@@ -214,6 +220,79 @@ static void show(void)
     cmp_frame_free(&f);
 }
 
+/* Named regions: the quadrants' shares sum to 1 (identity), left and
+ * upper shares are their sums, and for the two ellipses split in half by
+ * the band the closed forms F_L / 2 / (F_L + F_R) = 0.3 and 0.2. */
+static void regions(void)
+{
+    struct seat_ellipse el[2];
+    ellipses(el);
+    struct cmp_frame f;
+    grid(&f, 1);
+    static double sim[NU * NV];
+    cmp_raster(el, 2, &f, 0, 0, sim);
+    set_values(&f, sim, 1.0);
+    struct cmp_roi band = {0.085, 0.2, -HUGE_VAL, HUGE_VAL};
+    struct cmp_metrics m;
+    struct err e = ERR_INIT;
+    CHECK(cmp_compare(el, 2, &f, &band, NULL, &m, &e) == 0);
+    double sum = 0;
+    for (int k = 0; k < CMP_N_REGIONS; k++)
+        sum += m.share_sim[k];
+    CHECK_NEAR(sum, 1.0, 1e-12, 0);
+    CHECK_NEAR(m.share_sim[CMP_LOWER_LEFT] + m.share_sim[CMP_UPPER_LEFT],
+               m.left_sim, 1e-12, 0);
+    CHECK_NEAR(m.share_sim[CMP_UPPER_LEFT] + m.share_sim[CMP_UPPER_RIGHT],
+               m.upper_sim, 1e-12, 0);
+    CHECK_NEAR(m.share_sim[CMP_UPPER_LEFT], 0.3, 1e-7, 0);
+    CHECK_NEAR(m.share_sim[CMP_LOWER_RIGHT], 0.2, 1e-7, 0);
+    /* the frame is the simulation: its regions are the same */
+    for (int k = 0; k < CMP_N_REGIONS; k++)
+        CHECK_NEAR(m.share_meas[k], m.share_sim[k], 1e-12, 0);
+    /* each region's peak is the peak of its ellipse (left p0 12 kPa) */
+    CHECK_NEAR(fmax(m.region_peak_meas[CMP_UPPER_LEFT],
+                    m.region_peak_meas[CMP_LOWER_LEFT]), m.peak_meas, 1e-12,
+               0);
+    CHECK(m.region_peak_meas[CMP_UPPER_RIGHT] < 8000.0);
+    /* contact area above 0: loaded cells x cell area */
+    size_t loaded = 0;
+    for (size_t i = 0; i < f.n; i++) {
+        double v = 0.5 * (f.cell[i].v0_m + f.cell[i].v1_m);
+        loaded += sim[i] > 0 && v >= band.v0_m && v < band.v1_m;
+    }
+    CHECK_NEAR(m.area_meas_m2, (double)loaded * DU * DU, 1e-12, 0);
+    CHECK(loaded > 0);
+    /* above a threshold: never more than above 0, none above the peak */
+    CHECK(m.area_above_meas_m2[0] <= m.area_meas_m2);
+    CHECK(m.area_above_meas_m2[CMP_N_THRESH - 1] <= m.area_above_meas_m2[0]);
+    /* 30 mmHg is 4.0 kPa (133.322 Pa per mmHg) */
+    CHECK_NEAR(cmp_thresh_Pa[1], 3999.67, 1e-5, 0);
+    cmp_frame_free(&f);
+}
+
+static void area_above(void)
+{
+    const double x[] = {0, 1000, 4000, 5000, 9000, 10000};
+    const double a[] = {1, 2, 4, 8, 16, 32};
+    CHECK(cmp_area_above(x, a, 6, 0) == 62);
+    CHECK(cmp_area_above(x, a, 6, cmp_thresh_Pa[0]) == 62);
+    CHECK(cmp_area_above(x, a, 6, cmp_thresh_Pa[1]) == 60); /* 4000 > 3999.67 */
+    CHECK(cmp_area_above(x, a, 6, cmp_thresh_Pa[2]) == 32);
+}
+
+static void warnings(void)
+{
+    struct cmp_metrics m;
+    memset(&m, 0, sizeof m);
+    char buf[64];
+    m.cells = m.sim_cells = CMP_FEW_CELLS;
+    CHECK(cmp_warnings(&m, 1, buf, sizeof buf) == 0 && buf[0] == '\0');
+    m.cells = 6;
+    m.sim_cells = 1;
+    cmp_warnings(&m, 0, buf, sizeof buf);
+    CHECK(strcmp(buf, "few_cells;few_sim_cells;raw_counts") == 0);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -222,5 +301,8 @@ int main(void)
     RUN(shifted());
     RUN(spd_and_roi());
     RUN(show());
+    RUN(regions());
+    RUN(area_above());
+    RUN(warnings());
     return check_done();
 }
