@@ -90,7 +90,8 @@ static const char usage[] =
     "on the edge of its range, a mat in raw counts) says so in `warning` and\n"
     "in one line on standard error per case and recording.\n"
     "Exit status: 0 ok, 64 usage, 65 bad data or a case that could not be\n"
-    "compared (an error record), 66 no input, 74 I/O error.\n";
+    "compared (an error record), 66 no input, 70 gnuplot failed, 73 a\n"
+    "figure cannot be created, 74 I/O error.  A warning does not change it.\n";
 
 struct opts {
     const char **sensor; /* the recordings, n_sensor of them */
@@ -290,6 +291,7 @@ static void parse(int argc, char **argv, struct opts *o)
 struct frames {
     const char *sensor;
     struct sns_place pl;     /* o->pl, centred on the ROI for this file */
+    struct cmp_register reg; /* o->reg, its step for this file */
     struct sns_source *src;
     size_t *index;   /* selected frame indices */
     size_t n;
@@ -503,13 +505,14 @@ static int draw_series(struct run *ru, const char *case_id,
 static int one(struct run *ru, const char *case_id,
                const struct seat_ellipse *el, size_t n_el,
                const struct cmp_frame *f, const struct frame_id *id, int pad,
-               struct cmp_series *ser, struct err *e)
+               const struct cmp_register *reg, struct cmp_series *ser,
+               struct err *e)
 {
     long frame = id->number;
     const struct opts *o = ru->o;
     struct cmp_metrics m;
     struct err ce = ERR_INIT;
-    if (cmp_compare(el, n_el, f, &o->roi, o->use_reg ? &o->reg : NULL, &m,
+    if (cmp_compare(el, n_el, f, &o->roi, o->use_reg ? reg : NULL, &m,
                     &ce) != 0) {
         if (ce.code == ERR_NOMEM)
             return err_set(e, ERR_NOMEM, "out of memory");
@@ -578,13 +581,14 @@ static int compare_recording(struct run *ru, struct frames *fr,
             struct frame_id fid = {fr->mean_first, "", NAN};
             snprintf(fid.label, sizeof fid.label, "mean %ld:%ld",
                      fr->mean_first, fr->mean_last);
-            rc = one(ru, id, el, n_el, &fr->mean[p - 1], &fid, p, &ser, e);
+            rc = one(ru, id, el, n_el, &fr->mean[p - 1], &fid, p, &fr->reg,
+                     &ser, e);
         }
         for (size_t k = 0; !o->mean && k < fr->n && rc == 0; k++) {
             struct frame_id fid;
             if ((rc = place(o, fr, k, p, &fr->cur, &fid, e)))
                 break;
-            rc = one(ru, id, el, n_el, &fr->cur, &fid, p, &ser, e);
+            rc = one(ru, id, el, n_el, &fr->cur, &fid, p, &fr->reg, &ser, e);
         }
         if (rc == 0)
             rc = end_series(ru, id, &ser, e);
@@ -674,7 +678,7 @@ done:
 }
 
 /* Open one recording, place it and select its frames. */
-static int open_recording(struct opts *o, struct frames *fr,
+static int open_recording(const struct opts *o, struct frames *fr,
                           const char *path, struct err *e)
 {
     fr->sensor = path;
@@ -683,9 +687,10 @@ static int open_recording(struct opts *o, struct frames *fr,
     int rc = sns_open(&fr->src, path, &o->so, e);
     if (rc == 0 && isnan(fr->pl.v0_m))
         rc = centre_on_roi(o, fr, e);
-    if (rc == 0 && o->use_reg && isnan(o->reg.step_u_m) &&
+    fr->reg = o->reg;
+    if (rc == 0 && o->use_reg && isnan(fr->reg.step_u_m) &&
         sns_format_of(fr->src) == SNS_DISCRETE)
-        o->reg.step_u_m = o->reg.step_v_m = 0.005; /* discrete: no pitch */
+        fr->reg.step_u_m = fr->reg.step_v_m = 0.005; /* discrete: no pitch */
     if (rc == 0)
         rc = select_frames(o, fr, e);
     if (rc == 0 && o->mean)
