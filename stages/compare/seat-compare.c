@@ -96,6 +96,8 @@ static const char usage[] =
 struct opts {
     const char **sensor; /* the recordings, n_sensor of them */
     size_t n_sensor;
+    char **listed;       /* the paths read from --sensor-list (owned) */
+    size_t n_listed;
     double rate_Hz;      /* 0: none given */
     int summary;
     const char *png, *png_data, *series_png; /* figures, or NULL */
@@ -149,10 +151,14 @@ static void sensor_list(struct opts *o, const char *list)
         if (len == 0 || line[0] == '#')
             continue;
         char *path = strdup(line);
-        if (path == NULL) {
+        char **owned = realloc(o->listed, (o->n_listed + 1) * sizeof *owned);
+        if (owned)
+            o->listed = owned;
+        if (path == NULL || owned == NULL) {
             cli_warn("out of memory");
             exit(err_status(ERR_NOMEM));
         }
+        o->listed[o->n_listed++] = path;
         add_sensor(o, path);
     }
     int bad = ferror(f);
@@ -737,6 +743,9 @@ int main(int argc, char **argv)
     free(ru.pt);
     free(ru.fr);
     free(o.sensor);
+    for (size_t s = 0; s < o.n_listed; s++)
+        free(o.listed[s]);
+    free(o.listed);
     sns_layout_free(lay);
     if (rc != 0)
         return cli_report(&e);
