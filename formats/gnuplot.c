@@ -79,6 +79,11 @@ static void write_palette(FILE *f)
     fputs(")\n", f);
 }
 
+void fmt_gp_palette_viridis(FILE *script)
+{
+    write_palette(script);
+}
+
 int fmt_gp_open(struct fmt_gp *g, const char *name, int width_px,
                 int height_px, struct err *e)
 {

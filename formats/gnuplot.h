@@ -75,6 +75,10 @@ int fmt_gp_data_close(FILE *f, struct err *e);
  * it (titles, labels, plot titles). */
 void fmt_gp_str(FILE *script, const char *s);
 
+/* Write the viridis palette (zero white) to the script again, after a
+ * panel that set another one. */
+void fmt_gp_palette_viridis(FILE *script);
+
 /* Run gnuplot on the script and put its figure at png_path.  ERR_CANTCREAT
  * if png_path cannot be created (checked before gnuplot runs), ERR_INTERNAL
  * if gnuplot is missing, fails or reports a problem with the script (its

@@ -171,6 +171,11 @@ static void write_panel(FILE *gp, const char *name, size_t k,
         fprintf(gp, "set cblabel 'pressure (kPa)'\n"
                 "plot '%s-%zu.dat' using 1:2:3 with image\n", name, k + 1);
     } else {
+        if (p[k].diverging) /* a difference: zero white, signs apart */
+            fputs("set palette defined (0 '#2166ac', 0.5 '#ffffff', "
+                  "1 '#b2182b')\n", gp);
+        else
+            fmt_gp_palette_viridis(gp);
         if (p[k].cb_hi > p[k].cb_lo)
             fprintf(gp, "set cbrange [%.9g:%.9g]\nset cblabel ", p[k].cb_lo,
                     p[k].cb_hi);

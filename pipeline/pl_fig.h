@@ -28,6 +28,7 @@ struct pl_panel {
     double cb_lo, cb_hi;      /* rectangle panels: colour range when
                                  cb_hi > cb_lo (else 0 to their peak) */
     const char *note;         /* a line of text under the panel, or NULL */
+    int diverging;            /* 1: signed values, blue - white (0) - red */
 };
 
 /* Write DIR/NAME.png with the panels side by side, then its script and
