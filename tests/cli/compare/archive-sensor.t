@@ -9,7 +9,14 @@ seat-segment --recline 120:150:10 | seat-forces | seat-contact > stream.csv || f
 seat-compare --sensor mat.csv --frames 3 stream.csv | grep -v '^##' > file.out || fail "compare with the file"
 seat-compare --sensor run.h5 stream.csv | grep -v '^##' > archive.out || fail "compare with the archive exited $?"
 [ "$(grep -c '^metric,' file.out)" = 4 ] || fail "4 metric records expected"
-cmp file.out archive.out || { diff file.out archive.out | head; fail "metric records differ"; }
+# field for field, apart from the `sensor` column, which names the file read
+blank_sensor() {
+    awk -F, -v OFS=, '/^#metric,/ {for (i = 1; i <= NF; i++) if ($i == "sensor") c = i}
+        /^metric,/ && c {$c = ""} {print}' "$1"
+}
+blank_sensor file.out > file.cmp; blank_sensor archive.out > archive.cmp
+grep -q '^#metric,.*,sensor' file.out || fail "no sensor column in the metric header"
+cmp file.cmp archive.cmp || { diff file.cmp archive.cmp | head; fail "metric records differ"; }
 # an archive without /sensor: a clear message, exit 65
 seat-pipeline --recline 120 -o bare.h5 || fail "bare run"
 seat-compare --sensor bare.h5 stream.csv > /dev/null 2> err; st=$?
