@@ -26,7 +26,7 @@
  * (sensor_archive.h), recognised by the HDF5 signature. */
 enum sns_format {
     SNS_AUTO, SNS_TEKSCAN, SNS_XSENSOR, SNS_DISCRETE, SNS_MATRIX, SNS_JSON,
-    SNS_ARCHIVE
+    SNS_ARCHIVE, SNS_PLIANCE
 };
 
 /* The pressure unit a file states.  SNS_RAW: uncalibrated counts. */
@@ -100,7 +100,11 @@ struct sns_frame {
     double vendor_std;        /* XSENSOR Std Dev. */
     double vendor_contact_m2; /* XSENSOR Contact Area */
     double vendor_total_m2;   /* XSENSOR Total Area */
-    double vendor_load_N;     /* XSENSOR Est. Load */
+    double vendor_load_N;     /* XSENSOR Est. Load; pliance force */
+    /* pliance: the vendor's centre of pressure, turned into the frame's
+     * picture coordinates (u from the left edge of column 1, v from the
+     * bottom edge of the last row), m */
+    double vendor_cop_u_m, vendor_cop_v_m;
 };
 
 struct sns_source;
@@ -136,7 +140,8 @@ long sns_find(const struct sns_source *s, long number);
 
 void sns_close(struct sns_source *s);
 
-/* Names: "tekscan", "xsensor", "discrete", "matrix", "json", "archive";
+/* Names: "tekscan", "xsensor", "discrete", "matrix", "json", "archive",
+ * "pliance";
  * "raw", "Pa", "kPa", "mmHg". */
 const char *sns_format_name(enum sns_format f);
 int sns_format_parse(const char *s, enum sns_format *out);
@@ -202,6 +207,12 @@ struct sns_frame_rec {
     double load_N;         /* sum of pressure x area; NaN for raw */
     double vendor_sum, vendor_mean, vendor_min, vendor_peak, vendor_std;
     double vendor_contact_m2, vendor_total_m2, vendor_load_N;
+    /* centre of pressure of the cells > 0 (pressure x area weights), in
+     * the frame's picture: u from the left edge of column 1, v from the
+     * bottom edge of the last row (a discrete layout: its u_m, v_m); NaN
+     * when no cell is > 0 */
+    double cop_u_m, cop_v_m;
+    double vendor_cop_u_m, vendor_cop_v_m;
 };
 void sns_frame_rec_fill(const struct sns_frame *f, struct sns_frame_rec *r);
 

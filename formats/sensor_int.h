@@ -79,6 +79,12 @@ extern const struct sns_reader sns_xsensor_reader;
 extern const struct sns_reader sns_discrete_reader;
 extern const struct sns_reader sns_matrix_reader;
 extern const struct sns_reader sns_json_reader;
+extern const struct sns_reader sns_pliance_reader;
+
+/* The pliance reader's sensor list, grid and force section
+ * (sensor_pliance.c). */
+struct sns_pliance;
+void sns_pliance_free(struct sns_pliance *p);
 
 #define SNS_MAX_PADS 8
 /* cells of one pad: 1024 x 1024, far above any mat made */
@@ -96,6 +102,7 @@ struct sns_source {
     struct sns_lines l;
     struct sns_archive *arch;      /* frames of an archive's /sensor, or NULL */
     float *arch_cells;             /* one frame read from it */
+    struct sns_pliance *pli;       /* pliance: its geometry, or NULL */
     FILE *owned;               /* closed at sns_close */
     const struct sns_reader *rd;
     struct sns_options opt;

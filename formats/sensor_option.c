@@ -34,7 +34,8 @@ int sns_option(struct sns_options *o, const char *name, const char *arg,
         if (sns_format_parse(arg, &o->format) == 0)
             return 0;
         return err_set(e, ERR_USAGE, "--format: '%s' is not tekscan, "
-                       "xsensor, discrete, matrix, json or auto", arg);
+                       "xsensor, discrete, matrix, json, pliance or auto",
+                       arg);
     }
     if (strcmp(name, "units") == 0) {
         if (sns_units_parse(arg, &o->units) == 0) {

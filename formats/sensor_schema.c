@@ -43,6 +43,10 @@ static const struct fmt_field frame_fields[] = {
     F(struct sns_frame_rec, vendor_contact_m2, "m2",  FMT_DBL),
     F(struct sns_frame_rec, vendor_total_m2,   "m2",  FMT_DBL),
     F(struct sns_frame_rec, vendor_load_N,     "N",   FMT_DBL),
+    F(struct sns_frame_rec, cop_u_m,           "m",   FMT_DBL),
+    F(struct sns_frame_rec, cop_v_m,           "m",   FMT_DBL),
+    F(struct sns_frame_rec, vendor_cop_u_m,    "m",   FMT_DBL),
+    F(struct sns_frame_rec, vendor_cop_v_m,    "m",   FMT_DBL),
 };
 const struct fmt_schema sns_frame_schema = {
     "frame", frame_fields, sizeof frame_fields / sizeof frame_fields[0]};
@@ -105,6 +109,19 @@ static double cell_area(const struct sns_frame *f, size_t i)
     return f->du_m * f->dv_m;
 }
 
+/* Centre of cell i in the frame's picture (see sns_frame_rec). */
+static void cell_centre(const struct sns_frame *f, size_t i, double *u,
+                        double *v)
+{
+    if (f->layout) {
+        *u = i < f->layout->n ? f->layout->sensor[i].u_m : NAN;
+        *v = i < f->layout->n ? f->layout->sensor[i].v_m : NAN;
+        return;
+    }
+    *u = ((double)(i % f->cols) + 0.5) * f->du_m;
+    *v = ((double)(f->rows - 1 - i / f->cols) + 0.5) * f->dv_m;
+}
+
 void sns_frame_rec_fill(const struct sns_frame *f, struct sns_frame_rec *r)
 {
     memset(r, 0, sizeof *r);
@@ -121,6 +138,7 @@ void sns_frame_rec_fill(const struct sns_frame *f, struct sns_frame_rec *r)
     r->time_s = f->time_s;
     double pa = sns_units_Pa(f->units);
     double sum = 0, peak = -HUGE_VAL, csum = 0, carea = 0, load = 0;
+    double w = 0, wu = 0, wv = 0;
     size_t n = f->rows * f->cols;
     for (size_t i = 0; i < n; i++) {
         double x = f->cells[i];
@@ -134,6 +152,11 @@ void sns_frame_rec_fill(const struct sns_frame *f, struct sns_frame_rec *r)
             csum += x;
             carea += cell_area(f, i);
             load += x * pa * cell_area(f, i);
+            double u, v;
+            cell_centre(f, i, &u, &v);
+            w += x * cell_area(f, i);
+            wu += x * cell_area(f, i) * u;
+            wv += x * cell_area(f, i) * v;
         }
     }
     r->sum = sum;
@@ -150,6 +173,10 @@ void sns_frame_rec_fill(const struct sns_frame *f, struct sns_frame_rec *r)
     r->vendor_contact_m2 = f->vendor_contact_m2;
     r->vendor_total_m2 = f->vendor_total_m2;
     r->vendor_load_N = f->vendor_load_N;
+    r->cop_u_m = w > 0 ? wu / w : NAN;
+    r->cop_v_m = w > 0 ? wv / w : NAN;
+    r->vendor_cop_u_m = f->vendor_cop_u_m;
+    r->vendor_cop_v_m = f->vendor_cop_v_m;
 }
 
 void sns_metric_rec_fill(const struct cmp_metrics *m, int calibrated,

@@ -23,7 +23,7 @@ void sns_options_init(struct sns_options *o)
 
 static const char *const format_names[] = {"auto",   "tekscan", "xsensor",
                                            "discrete", "matrix", "json",
-                                           "archive"};
+                                           "archive", "pliance"};
 #define N_FORMATS (sizeof format_names / sizeof format_names[0])
 
 const char *sns_format_name(enum sns_format f)
@@ -114,6 +114,7 @@ int sns_pad_reset(struct sns_source *s, int k, size_t rows, size_t cols,
     f->vendor_sum = f->vendor_mean = f->vendor_min = f->vendor_peak = NAN;
     f->vendor_std = f->vendor_contact_m2 = f->vendor_total_m2 = NAN;
     f->vendor_load_N = NAN;
+    f->vendor_cop_u_m = f->vendor_cop_v_m = NAN;
     if (k + 1 > s->n_pads)
         s->n_pads = k + 1;
     return 0;
@@ -131,6 +132,9 @@ static enum sns_format detect(const char *buf, const struct sns_options *o)
         strncmp(p, "FRAME,", 6) == 0 || strstr(p, "\nFRAME,") ||
         strstr(p, "\nSENSOR,"))
         return SNS_XSENSOR;
+    if (strstr(p, "\nelectrical:") &&
+        (strncmp(p, "file name:", 10) == 0 || strstr(p, "\nmat type ")))
+        return SNS_PLIANCE;
     const char *q = p + strspn(p, " \t\r\n");
     if (*q == '{' && (strstr(q, "_readings") || strstr(q, "\"snapshots\"")))
         return SNS_JSON;
@@ -147,6 +151,7 @@ static const struct sns_reader *reader_for(enum sns_format f)
     case SNS_DISCRETE: return &sns_discrete_reader;
     case SNS_MATRIX: return &sns_matrix_reader;
     case SNS_JSON: return &sns_json_reader;
+    case SNS_PLIANCE: return &sns_pliance_reader;
     case SNS_ARCHIVE: break;
     case SNS_AUTO: break;
     }
@@ -289,6 +294,7 @@ void sns_close(struct sns_source *s)
     sns_lines_close(&s->l);
     sns_archive_close(s->arch);
     free(s->arch_cells);
+    sns_pliance_free(s->pli);
     for (int k = 0; k < SNS_MAX_PADS; k++)
         free(s->pad[k].cells);
     free(s->idx);

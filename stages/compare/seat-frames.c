@@ -20,7 +20,8 @@ static const char usage[] =
     "Read a pressure-mat export and write one `frame` record per frame and\n"
     "pad: what the reader found, beside the vendor's own figures.\n"
     "\n"
-    "  -f, --format F       tekscan, xsensor, discrete, matrix or json (PoPu)\n"
+    "  -f, --format F       tekscan, xsensor, discrete, matrix, json (PoPu)\n"
+    "                       or pliance (novel .asc)\n"
     "                       (default: recognised from the content; discrete\n"
     "                       when a layout is given and the file is neither\n"
     "                       export)\n"
@@ -45,7 +46,10 @@ static const char usage[] =
     "file's units),contact_cells,contact_mean (cells > 0),contact_m2,load_N\n"
     "(pressure x area; empty for raw counts), and the vendor's figures\n"
     "vendor_sum (Tekscan Raw Sum), vendor_mean, vendor_min, vendor_peak,\n"
-    "vendor_std, vendor_contact_m2, vendor_total_m2, vendor_load_N (XSENSOR).\n"
+    "vendor_std, vendor_contact_m2, vendor_total_m2, vendor_load_N (XSENSOR;\n"
+    "pliance: its force), then cop_u_m,cop_v_m (centre of pressure of the\n"
+    "cells > 0, from the left edge and the bottom row) and the vendor's\n"
+    "vendor_cop_u_m,vendor_cop_v_m (pliance).\n"
     "Exit status: 0 ok, 64 usage, 65 bad data (FILE:LINE: what was\n"
     "expected), 66 no input, 74 output error.\n";
 
