@@ -148,10 +148,16 @@ static int frame_line(struct sns_source *s, struct sns_frame *f, struct err *e)
                         s->l.f[0]);
     f->frame = n;
     f->line = s->l.no;
+    /* the frame line's own time (I-Scan), else frame n at (n - START_FRAME)
+     * x SECONDS_PER_FRAME (F-Scan writes just "Frame n"; START_FRAME 1 when
+     * the header has none) */
     double t;
+    long first = s->start_frame >= 0 ? s->start_frame : 1;
     if (s->l.nf > 1 && s->l.f[1] &&
         sns_number(&s->l, s->l.f[1], "frame time", &t, e) == 0)
         f->time_s = t;
+    else if (s->seconds_per_frame > 0)
+        f->time_s = (double)(n - first) * s->seconds_per_frame;
     err_clear(e);
     for (size_t i = 1; i + 1 < s->l.nf; i++) {
         const char *q = s->l.f[i];

@@ -33,7 +33,21 @@ static void real_file(void)
     /* README: 309 frames (START_FRAME 1, END_FRAME 309), one pad */
     CHECK(sns_n_frames(s) == 309);
     CHECK(sns_n_pads(s) == 1);
-    size_t bad = 0, blank_mismatch = 0;
+    size_t bad = 0, blank_mismatch = 0, bad_time = 0;
+    static double own_time[309];
+    double prev_t = NAN;
+    FILE *raw = fopen(path, "r");
+    size_t n_own = 0;
+    char line[256];
+    while (raw && n_own < 309 && fgets(line, sizeof line, raw)) {
+        long k;
+        double t;
+        if (sscanf(line, "Frame %ld, %lf", &k, &t) == 2 && k == (long)n_own + 1)
+            own_time[n_own++] = t;
+    }
+    if (raw)
+        fclose(raw);
+    CHECK(n_own == 309);
     size_t blanks0 = 0;
     for (size_t i = 0; i < sns_n_frames(s); i++) {
         const struct sns_frame *f;
@@ -67,9 +81,17 @@ static void real_file(void)
         }
         if (i == 308)
             CHECK(f->frame == 309);
+        /* time_s is the frame line's own time ("Frame 300, 30.19,, ..."),
+         * read here with sscanf; it steps by about SECONDS_PER_FRAME 0.1
+         * (the file's clock runs 1 % slow of it: steps of 0.10 and 0.11) */
+        if (!(f->time_s == own_time[i]) ||
+            (i > 0 && !(fabs(f->time_s - prev_t - 0.1) <= 0.0101)))
+            bad_time++;
+        prev_t = f->time_s;
     }
     CHECK(bad == 0);
     CHECK(blank_mismatch == 0);
+    CHECK(bad_time == 0);
     CHECK(blanks0 > 0);
     /* random access: frame 200 read after 3 equals frame 200 read after 299 */
     const struct sns_frame *f = NULL;
@@ -126,6 +148,35 @@ static void small_file(void)
     CHECK(r.cells == 5 && r.sum == 16 && r.peak == 6);
     /* load = sum of kPa x 1000 x cell area (5.08 mm square) */
     CHECK_NEAR(r.load_N, 16e3 * 0.00508 * 0.00508, 1e-12, 0);
+    sns_close(s);
+    fclose(fp);
+}
+
+/* F-Scan writes "Frame n" alone: frame n is at (n - START_FRAME) x
+ * SECONDS_PER_FRAME; without SECONDS_PER_FRAME the time is unknown. */
+static void time_from_header(void)
+{
+    static const char with[] =
+        "DATA_TYPE MOVIE\nROWS 2\nCOLS 3\nROW_SPACING 5.08 mm\n"
+        "COL_SPACING 5.08 mm\nSECONDS_PER_FRAME 0.25\nSTART_FRAME 7\n"
+        "END_FRAME 8\n" OK_UNITS DATA "Frame 7\n1,2,3\n4,B,6\n\n"
+        "Frame 8\n1,1,1\n1,1,1\n\n@@\n";
+    static const char without[] = HEAD OK_UNITS DATA F1 F2 "@@\n";
+    struct sns_source *s;
+    FILE *fp;
+    struct err e = ERR_INIT;
+    const struct sns_frame *f;
+    CHECK(open_text(with, NULL, &s, &fp, &e) == 0);
+    if (fp == NULL)
+        return;
+    CHECK(sns_read(s, 0, 1, &f, &e) == 0 && f->time_s == 0);
+    CHECK(sns_read(s, 1, 1, &f, &e) == 0 && f->time_s == 0.25);
+    sns_close(s);
+    fclose(fp);
+    CHECK(open_text(without, NULL, &s, &fp, &e) == 0);
+    if (fp == NULL)
+        return;
+    CHECK(sns_read(s, 1, 1, &f, &e) == 0 && isnan(f->time_s));
     sns_close(s);
     fclose(fp);
 }
@@ -195,6 +246,7 @@ int main(void)
     gsl_set_error_handler_off();
     RUN(real_file());
     RUN(small_file());
+    RUN(time_from_header());
     RUN(crlf());
     RUN(bad_inputs());
     return check_done();
