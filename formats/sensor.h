@@ -53,6 +53,11 @@ struct sns_layout {
 int sns_layout_load(const char *path, struct sns_layout **out, struct err *e);
 void sns_layout_free(struct sns_layout *l);
 
+/* Baseline taken off every cell (sensor_cells.c): none; the first frame's
+ * cell; each cell's minimum over the recording; a constant (file units).
+ * A reading below its baseline becomes 0. */
+enum sns_tare { SNS_TARE_NONE, SNS_TARE_FIRST, SNS_TARE_MIN, SNS_TARE_VALUE };
+
 struct sns_options {
     enum sns_format format;    /* SNS_AUTO: recognise from the content */
     const struct sns_layout *layout; /* discrete: required; not owned */
@@ -64,12 +69,17 @@ struct sns_options {
     long skip_lines;           /* discrete: leading lines to skip; -1 auto */
     int label_col;             /* discrete: 1-based field with a text label,
                                   0 none */
+    enum sns_tare tare;
+    double tare_value;         /* SNS_TARE_VALUE, file units */
+    int allow_negative;        /* 0: a negative reading is a data error */
 };
 void sns_options_init(struct sns_options *o);
 
 /* Set one option from its command-line text: name is "format" (tekscan,
- * xsensor, discrete, matrix, json), "pitch" (DU_M or DU_M:DV_M), "units" (raw, Pa,
- * kPa, mmHg), "skip" (lines, >= 0) or "label-field" (1-based field).
+ * xsensor, discrete, matrix, json, pliance), "pitch" (DU_M or DU_M:DV_M), "units" (raw, Pa,
+ * kPa, mmHg), "skip" (lines, >= 0), "label-field" (1-based field), "tare"
+ * (first, min or a number in the file's units) or "allow-negative" (arg
+ * unused).
  * ERR_USAGE with a message naming --NAME when arg is not valid. */
 int sns_option(struct sns_options *o, const char *name, const char *arg,
                struct err *e);

@@ -103,6 +103,9 @@ struct sns_source {
     struct sns_archive *arch;      /* frames of an archive's /sensor, or NULL */
     float *arch_cells;             /* one frame read from it */
     struct sns_pliance *pli;       /* pliance: its geometry, or NULL */
+    double *tare_cells[SNS_MAX_PADS]; /* --tare first|min: the baseline */
+    size_t tare_n[SNS_MAX_PADS];
+    int tare_ready;                /* the baseline is made */
     FILE *owned;               /* closed at sns_close */
     const struct sns_reader *rd;
     struct sns_options opt;
@@ -135,6 +138,15 @@ struct sns_source {
 int sns_archive_source(struct sns_source **out, const char *path,
                        const struct sns_options *o, struct err *e);
 int sns_archive_block(struct sns_source *s, size_t index, struct err *e);
+
+/* Refuse a negative reading in the frame just read, unless allowed
+ * (ERR_DATA, FILE:LINE of the frame, the cell by row and column); make the
+ * --tare baseline at open; take it off the frame just read
+ * (sensor_cells.c). */
+int sns_cells_check(const struct sns_source *s, struct err *e);
+int sns_tare_prepare(struct sns_source *s, struct err *e);
+void sns_tare_apply(struct sns_source *s);
+void sns_tare_free(struct sns_source *s);
 
 /* Make pad k hold rows x cols cells (NaN-filled), reset its vendor
  * figures, set n_pads = k + 1 if larger. */

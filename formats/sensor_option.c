@@ -77,5 +77,24 @@ int sns_option(struct sns_options *o, const char *name, const char *arg,
         return err_set(e, ERR_USAGE, "--label-field: '%s' is not a field "
                        "number from 1", arg);
     }
+    if (strcmp(name, "tare") == 0) {
+        char *end;
+        double t;
+        if (strcmp(arg, "first") == 0 || strcmp(arg, "min") == 0) {
+            o->tare = arg[0] == 'f' ? SNS_TARE_FIRST : SNS_TARE_MIN;
+            return 0;
+        }
+        if (num(arg, &end, -1e9, 1e9, &t) == 0 && *end == '\0') {
+            o->tare = SNS_TARE_VALUE;
+            o->tare_value = t;
+            return 0;
+        }
+        return err_set(e, ERR_USAGE, "--tare: '%s' is not first, min or a "
+                       "reading from -1e9 to 1e9", arg);
+    }
+    if (strcmp(name, "allow-negative") == 0) {
+        o->allow_negative = 1;
+        return 0;
+    }
     return err_set(e, ERR_INTERNAL, "unknown sensor option %s", name);
 }

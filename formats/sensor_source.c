@@ -198,7 +198,8 @@ static int scan(struct sns_source *s, struct err *e)
             err_at(e, s->l.name, s->pad[0].line);
             return ERR_DATA;
         }
-        if ((rc = index_add(s, s->blk_off, s->blk_line, s->pad[0].frame,
+        if ((rc = sns_cells_check(s, e)) != 0 ||
+            (rc = index_add(s, s->blk_off, s->blk_line, s->pad[0].frame,
                             e)) != 0)
             return rc;
     }
@@ -256,6 +257,8 @@ int sns_open_stream(struct sns_source **out, FILE *f, const char *name,
     int rc = sns_lines_open(&s->l, f, name, e);
     if (rc == 0)
         rc = scan(s, e);
+    if (rc == 0)
+        rc = sns_tare_prepare(s, e);
     if (rc != 0) {
         sns_close(s);
         return rc;
@@ -268,8 +271,14 @@ int sns_open(struct sns_source **out, const char *path,
              const struct sns_options *o, struct err *e)
 {
     if ((o && o->format == SNS_ARCHIVE) ||
-        ((!o || o->format == SNS_AUTO) && sns_is_hdf5(path)))
-        return sns_archive_source(out, path, o, e);
+        ((!o || o->format == SNS_AUTO) && sns_is_hdf5(path))) {
+        int rc = sns_archive_source(out, path, o, e);
+        if (rc == 0 && (rc = sns_tare_prepare(*out, e)) != 0) {
+            sns_close(*out);
+            *out = NULL;
+        }
+        return rc;
+    }
     FILE *f = fopen(path, "rb");
     if (f == NULL) {
         err_set(e, ERR_NOINPUT, "cannot open sensor file %s: %s", path,
@@ -295,6 +304,7 @@ void sns_close(struct sns_source *s)
     sns_archive_close(s->arch);
     free(s->arch_cells);
     sns_pliance_free(s->pli);
+    sns_tare_free(s);
     for (int k = 0; k < SNS_MAX_PADS; k++)
         free(s->pad[k].cells);
     free(s->idx);
@@ -362,8 +372,10 @@ int sns_read(struct sns_source *s, size_t index, int pad,
     if (s->cur != (long)index) {
         s->cur = -1;
         if (s->arch) {
-            if (sns_archive_block(s, index, e) != 0)
+            if (sns_archive_block(s, index, e) != 0 ||
+                sns_cells_check(s, e) != 0)
                 return e->code;
+            sns_tare_apply(s);
             s->cur = (long)index;
             *out = &s->pad[pad - 1];
             return 0;
@@ -379,6 +391,7 @@ int sns_read(struct sns_source *s, size_t index, int pad,
             err_at(e, s->l.name, s->idx[index].line);
             return ERR_IO;
         }
+        sns_tare_apply(s);
         s->cur = (long)index;
     }
     *out = &s->pad[pad - 1];

@@ -51,7 +51,8 @@ static const char usage[] =
     "      --mirror         flip left and right\n"
     "      --calibration PA_PER_COUNT  pascals per raw count, if known\n"
     "Reader options as in seat-frames: --format F, --layout FILE, --pitch\n"
-    "DU[:DV], --units U, --skip N, --label-field N.\n"
+    "DU[:DV], --units U, --skip N, --label-field N, --tare first|min|VALUE,\n"
+    "--allow-negative.\n"
     "  -i, --input FILE     read the stream there (default: INPUT or stdin)\n"
     "  -o, --output FILE    write there (default: standard output)\n"
     "  -h, --help, -V, --version\n"
@@ -92,7 +93,7 @@ static void parse(int argc, char **argv, struct opts *o)
 {
     enum { O_FRAMES = 256, O_MEAN, O_PAD, O_REG, O_SHOW, O_PLACE, O_U0, O_V0,
            O_UP, O_MIRROR, O_CAL, O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
-           O_LABEL };
+           O_LABEL, O_TARE, O_NEG };
     static const struct option lo[] = {
         {"sensor", required_argument, NULL, 's'},
         {"roi", required_argument, NULL, 'r'},
@@ -113,6 +114,8 @@ static void parse(int argc, char **argv, struct opts *o)
         {"units", required_argument, NULL, O_UNITS},
         {"skip", required_argument, NULL, O_SKIP},
         {"label-field", required_argument, NULL, O_LABEL},
+        {"tare", required_argument, NULL, O_TARE},
+        {"allow-negative", no_argument, NULL, O_NEG},
         {"input", required_argument, NULL, 'i'},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
@@ -128,7 +131,9 @@ static void parse(int argc, char **argv, struct opts *o)
     while ((c = getopt_long(argc, argv, ":s:r:l:i:o:hV", lo, NULL)) != -1) {
         const char *name = c == O_FORMAT ? "format" : c == O_PITCH ? "pitch"
                          : c == O_UNITS ? "units" : c == O_SKIP ? "skip"
-                         : c == O_LABEL ? "label-field" : NULL;
+                         : c == O_LABEL ? "label-field"
+                         : c == O_TARE ? "tare"
+                         : c == O_NEG ? "allow-negative" : NULL;
         if (name) {
             if (sns_option(&o->so, name, optarg, &e) != 0)
                 cli_usage_error("%s", e.msg);

@@ -16,6 +16,7 @@
 static const char usage[] =
     "usage: seat-frames [--format F] [--layout FILE] [--pitch DU[:DV]]\n"
     "                   [--units U] [--skip N] [--label-field N]\n"
+    "                   [--tare first|min|VALUE] [--allow-negative]\n"
     "                   [--frames A[:B]] [--ascii] [-o FILE] FILE\n"
     "Read a pressure-mat export and write one `frame` record per frame and\n"
     "pad: what the reader found, beside the vendor's own figures.\n"
@@ -34,6 +35,10 @@ static const char usage[] =
     "      --skip N         discrete: skip N leading lines (default: skip a\n"
     "                       first line with fewer fields than the second)\n"
     "      --label-field N  discrete: field N is a text label (column label)\n"
+    "      --tare first|min|VALUE  take a baseline off every cell: the first\n"
+    "                       frame's cell, the cell's minimum over the\n"
+    "                       recording, or VALUE (file units); below 0 -> 0\n"
+    "      --allow-negative keep negative readings (default: refused, 65)\n"
     "      --frames A[:B]   only the frames numbered A to B, as the file\n"
     "                       numbers them (default: all)\n"
     "  -a, --ascii          print each frame as a text map, not records\n"
@@ -69,6 +74,8 @@ static void parse(int argc, char **argv, struct opts *o)
         {"units", required_argument, NULL, 'U'},
         {"skip", required_argument, NULL, 'S'},
         {"label-field", required_argument, NULL, 'L'},
+        {"tare", required_argument, NULL, 'T'},
+        {"allow-negative", no_argument, NULL, 'N'},
         {"frames", required_argument, NULL, 'F'},
         {"ascii", no_argument, NULL, 'a'},
         {"output", required_argument, NULL, 'o'},
@@ -77,14 +84,16 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     static const char *const names[] = {"pitch", "units", "skip",
-                                        "label-field"};
+                                        "label-field", "tare",
+                                        "allow-negative"};
     struct err e = ERR_INIT;
     int c;
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":f:l:ao:hV", lo, NULL)) != -1) {
         const char *name = c == 'f' ? "format" : c == 'P' ? names[0]
                          : c == 'U' ? names[1] : c == 'S' ? names[2]
-                         : c == 'L' ? names[3] : NULL;
+                         : c == 'L' ? names[3] : c == 'T' ? names[4]
+                         : c == 'N' ? names[5] : NULL;
         if (name) {
             if (sns_option(&o->so, name, optarg, &e) != 0)
                 cli_usage_error("%s", e.msg);

@@ -3,9 +3,10 @@
 # follow from the definition (compare_show.c, see frames/extreme-values.t).
 seat-segment | seat-forces | seat-contact > stream.csv || exit 1
 fail=0
+opts=
 show() { # FILE EXPECTED-MEASURED-ROWS...
     f=$1; shift
-    seat-compare --sensor "$f" --pitch 0.01 --show stream.csv >out 2>err; st=$?
+    seat-compare --sensor "$f" --pitch 0.01 $opts --show stream.csv >out 2>err; st=$?
     [ $st -eq 0 ] || { echo "$f: exit $st"; cat err; fail=1; return; }
     got=$(sed -n '4,5p' err | awk '{print $2}')
     want=$(printf '|%s|\n' "$@")
@@ -13,8 +14,11 @@ show() { # FILE EXPECTED-MEASURED-ROWS...
 }
 printf '1,2\n3,1e308\n' > huge.csv
 show huge.csv '::' ':@'
+# (a negative reading is refused unless --allow-negative: frames/negative.t)
 printf '1,2\n3,-1e308\n' > negative.csv
+opts=--allow-negative
 show negative.csv '=#' '@.'
+opts=
 printf '5,5\n5,5\n' > constant.csv
 show constant.csv '@@' '@@'
 printf '0,0\n0,0\n' > zero.csv
