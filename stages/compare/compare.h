@@ -41,6 +41,10 @@ struct cmp_roi {
 };
 /* Parse "v0:v1" or "v0:v1,u0:u1" (metres); -1 if malformed or empty. */
 int cmp_roi_parse(const char *s, struct cmp_roi *out);
+/* 1 if cell c, shifted by (du_m, dv_m), is in roi: its centre lies in
+ * [u0, u1) x [v0, v1), the rule the figures count cells by. */
+int cmp_roi_has(const struct cmp_roi *roi, const struct cmp_cell *c,
+                double du_m, double dv_m);
 
 /* The figures of agreement (docs/compare.md).  "sim" values are Pa; "meas"
  * values are in the frame's units (Pa if calibrated, else raw counts), and

@@ -65,3 +65,11 @@ int cmp_roi_parse(const char *s, struct cmp_roi *out)
     *out = r;
     return 0;
 }
+
+int cmp_roi_has(const struct cmp_roi *roi, const struct cmp_cell *c,
+                double du_m, double dv_m)
+{
+    double u = 0.5 * (c->u0_m + c->u1_m) + du_m;
+    double v = 0.5 * (c->v0_m + c->v1_m) + dv_m;
+    return v >= roi->v0_m && v < roi->v1_m && u >= roi->u0_m && u < roi->u1_m;
+}

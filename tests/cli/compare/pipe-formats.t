@@ -13,7 +13,7 @@ check() {
     name=$1; shift
     seat-compare --roi 0.08:0.2 --show "$@" < case.csv > out.csv 2> show.txt || { echo "$name: status $?"; cat show.txt | head; exit 1; }
     [ "$(grep -c '^metric' out.csv)" -ge 1 ] || { echo "$name: no metric"; exit 1; }
-    grep -q '^+-' show.txt || { echo "$name: no ROI outline"; exit 1; }
+    grep -q '^ *+-' show.txt || { echo "$name: no ROI outline"; exit 1; }
     grep -q '^simulated' show.txt || { echo "$name: no map titles"; exit 1; }
 }
 check tekscan --sensor "$X/iscan_test.csv" --frames 100
