@@ -161,6 +161,13 @@ int sns_units_parse(const char *s, enum sns_units *out);
 /* Pascals per unit; NaN for raw. */
 double sns_units_Pa(enum sns_units u);
 
+/* What a comparison with raw counts cannot mean: into buf, a sentence
+ * when frame 1 is in raw counts and Pa_per_count is NaN, and when every
+ * cell of frame 1 reads above zero with no tare (a resting offset); empty
+ * when neither.  Reads frame 1 (sensor_cells.c). */
+int sns_count_warning(struct sns_source *s, double Pa_per_count, char *buf,
+                      size_t n, struct err *e);
+
 /* Where a mat lies on the backrest. */
 enum sns_up { SNS_UP_TOP, SNS_UP_BOTTOM, SNS_UP_LEFT, SNS_UP_RIGHT };
 

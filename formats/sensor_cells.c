@@ -102,3 +102,32 @@ void sns_tare_apply(struct sns_source *s)
         }
     }
 }
+
+int sns_count_warning(struct sns_source *s, double Pa_per_count, char *buf,
+                      size_t n, struct err *e)
+{
+    buf[0] = '\0';
+    const struct sns_frame *f;
+    int rc = sns_read(s, 0, 1, &f, e);
+    if (rc)
+        return rc;
+    if (f->units != SNS_RAW)
+        return 0;
+    size_t len = 0;
+    if (isnan(Pa_per_count))
+        len = (size_t)snprintf(buf, n, "%s holds raw counts and no "
+                               "--calibration is given: the figures in Pa "
+                               "stay empty, gain is counts per Pa",
+                               s->l.name);
+    double lo = HUGE_VAL;
+    for (size_t i = 0; i < f->rows * f->cols; i++)
+        if (!isnan(f->cells[i]))
+            lo = fmin(lo, f->cells[i]);
+    if (s->opt.tare == SNS_TARE_NONE && lo > 0 && isfinite(lo) && len < n)
+        snprintf(buf + len, n - len, "%severy cell of its frame 1 reads at "
+                 "least %g counts: a resting offset, which every shape figure "
+                 "(r, shares, centre of pressure, contrast) takes for load; "
+                 "--tare first or --tare min takes it off",
+                 len ? "; " : "", lo);
+    return 0;
+}

@@ -508,6 +508,10 @@ int main(int argc, char **argv)
     ru.o = &o;
     cmp_frame_init(&ru.fr.cur);
     int rc = sns_open(&ru.fr.src, o.sensor, &o.so, &e);
+    char warn[1024];
+    if (rc == 0 && (rc = sns_count_warning(ru.fr.src, o.pl.Pa_per_count, warn,
+                                           sizeof warn, &e)) == 0 && warn[0])
+        fprintf(stderr, "seat-compare: warning: %s\n", warn);
     if (rc == 0 && isnan(o.pl.v0_m))
         rc = centre_on_roi(&o, ru.fr.src, &e);
     if (rc == 0 && o.use_reg && isnan(o.reg.step_u_m) &&

@@ -8,7 +8,7 @@ show() { # FILE EXPECTED-MEASURED-ROWS...
     f=$1; shift
     seat-compare --sensor "$f" --pitch 0.01 $opts --show stream.csv >out 2>err; st=$?
     [ $st -eq 0 ] || { echo "$f: exit $st"; cat err; fail=1; return; }
-    got=$(sed -n '4,5p' err | awk '{print $2}')
+    got=$(grep -v '^seat-compare: warning' err | sed -n '4,5p' | awk '{print $2}')
     want=$(printf '|%s|\n' "$@")
     [ "$got" = "$want" ] || { echo "$f: measured map"; cat err; echo "want"; echo "$want"; fail=1; }
 }
