@@ -229,7 +229,7 @@ size_t cmp_show(const struct cmp_frame *f, const double *sim,
     if (make_raster(f, &r) != 0)
         return 0;
     size_t nc = r.nx * r.ny;
-    double *meas = malloc((f->n ? f->n : 1) * sizeof *meas);
+    double *meas = calloc(f->n ? f->n : 1, sizeof *meas);
     double *cm = malloc(2 * nc * sizeof *cm), *cs = cm ? cm + nc : NULL;
     if (meas == NULL || cm == NULL) {
         free(meas);
