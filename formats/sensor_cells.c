@@ -4,10 +4,10 @@
  * layout pointing at the wrong field), and the baseline of --tare is taken
  * off each cell, a result below zero clamped to 0.
  *
- * The baseline is made at open: `first` reads frame 1, `min` reads every
- * frame once more (after the scan that indexed them) keeping each cell's
- * minimum.  Either way it is one frame of cells per pad, whatever the
- * length of the recording. */
+ * The baseline is made at the first read (sns_read): `first` reads frame 1,
+ * `min` reads every frame once more (after the scan at open that indexed
+ * them) keeping each cell's minimum.  Either way it is one frame of cells
+ * per pad, whatever the length of the recording. */
 #include "sensor_int.h"
 
 #include <math.h>
@@ -42,6 +42,8 @@ void sns_tare_free(struct sns_source *s)
     }
 }
 
+static int tare_make(struct sns_source *s, struct err *e);
+
 /* Fold the frame just read into the baseline (first frame: copy). */
 static int fold(struct sns_source *s, int first, struct err *e)
 {
@@ -68,8 +70,19 @@ static int fold(struct sns_source *s, int first, struct err *e)
 
 int sns_tare_prepare(struct sns_source *s, struct err *e)
 {
-    if (s->opt.tare != SNS_TARE_FIRST && s->opt.tare != SNS_TARE_MIN)
+    if ((s->opt.tare != SNS_TARE_FIRST && s->opt.tare != SNS_TARE_MIN) ||
+        s->tare_ready || s->tare_busy)
         return 0;
+    s->tare_busy = 1; /* its own reads are of the untared frames */
+    int rc = tare_make(s, e);
+    s->tare_busy = 0;
+    if (rc)
+        sns_tare_free(s);
+    return rc;
+}
+
+static int tare_make(struct sns_source *s, struct err *e)
+{
     size_t n = s->opt.tare == SNS_TARE_FIRST ? 1 : s->n;
     for (size_t i = 0; i < n; i++) {
         const struct sns_frame *f;

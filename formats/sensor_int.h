@@ -106,6 +106,7 @@ struct sns_source {
     double *tare_cells[SNS_MAX_PADS]; /* --tare first|min: the baseline */
     size_t tare_n[SNS_MAX_PADS];
     int tare_ready;                /* the baseline is made */
+    int tare_busy;                 /* it is being made */
     FILE *owned;               /* closed at sns_close */
     const struct sns_reader *rd;
     struct sns_options opt;
@@ -141,8 +142,8 @@ int sns_archive_block(struct sns_source *s, size_t index, struct err *e);
 
 /* Refuse a negative reading in the frame just read, unless allowed
  * (ERR_DATA, FILE:LINE of the frame, the cell by row and column); make the
- * --tare baseline at open; take it off the frame just read
- * (sensor_cells.c). */
+ * --tare baseline if not yet made (sns_read does, at its first call); take
+ * it off the frame just read (sensor_cells.c). */
 int sns_cells_check(const struct sns_source *s, struct err *e);
 int sns_tare_prepare(struct sns_source *s, struct err *e);
 void sns_tare_apply(struct sns_source *s);

@@ -257,8 +257,6 @@ int sns_open_stream(struct sns_source **out, FILE *f, const char *name,
     int rc = sns_lines_open(&s->l, f, name, e);
     if (rc == 0)
         rc = scan(s, e);
-    if (rc == 0)
-        rc = sns_tare_prepare(s, e);
     if (rc != 0) {
         sns_close(s);
         return rc;
@@ -271,14 +269,8 @@ int sns_open(struct sns_source **out, const char *path,
              const struct sns_options *o, struct err *e)
 {
     if ((o && o->format == SNS_ARCHIVE) ||
-        ((!o || o->format == SNS_AUTO) && sns_is_hdf5(path))) {
-        int rc = sns_archive_source(out, path, o, e);
-        if (rc == 0 && (rc = sns_tare_prepare(*out, e)) != 0) {
-            sns_close(*out);
-            *out = NULL;
-        }
-        return rc;
-    }
+        ((!o || o->format == SNS_AUTO) && sns_is_hdf5(path)))
+        return sns_archive_source(out, path, o, e);
     FILE *f = fopen(path, "rb");
     if (f == NULL) {
         err_set(e, ERR_NOINPUT, "cannot open sensor file %s: %s", path,
@@ -369,6 +361,9 @@ int sns_read(struct sns_source *s, size_t index, int pad,
         return err_set(e, ERR_USAGE, "no frame at index %zu, pad %d (the "
                        "file has %zu frames of %d pads)", index, pad, s->n,
                        s->pads);
+    int rc = sns_tare_prepare(s, e);
+    if (rc)
+        return rc;
     if (s->cur != (long)index) {
         s->cur = -1;
         if (s->arch) {
