@@ -1,6 +1,7 @@
 /* sensor.h - recorded pressure-mat frames: a lazy frame source over the
  * export files seating labs have (Tekscan I-Scan/F-Scan ASCII, XSENSOR CSV,
- * discrete-sensor logs with a layout file, plain matrix CSV), and the
+ * novel pliance ASCII, discrete-sensor logs with a layout file, plain
+ * matrix CSV), and the
  * placement of a frame on the backrest.
  *
  * A source scans its file once at open, checking every frame and keeping
@@ -22,6 +23,7 @@
 #include "schema.h"
 
 /* SNS_JSON: PoPu in-bed maps (one JSON object of snapshots).
+ * SNS_PLIANCE: novel pliance ASCII (.asc), geometry from the file.
  * SNS_ARCHIVE: the frames a seatsim archive holds in /sensor
  * (sensor_archive.h), recognised by the HDF5 signature. */
 enum sns_format {
