@@ -1,6 +1,7 @@
 /* sensor.h - recorded pressure-mat frames: a lazy frame source over the
  * export files seating labs have (Tekscan I-Scan/F-Scan ASCII, XSENSOR CSV,
- * discrete-sensor logs with a layout file, plain matrix CSV), and the
+ * novel pliance ASCII, discrete-sensor logs with a layout file, plain
+ * matrix CSV), and the
  * placement of a frame on the backrest.
  *
  * A source scans its file once at open, checking every frame and keeping
@@ -22,11 +23,12 @@
 #include "schema.h"
 
 /* SNS_JSON: PoPu in-bed maps (one JSON object of snapshots).
+ * SNS_PLIANCE: novel pliance ASCII (.asc), geometry from the file.
  * SNS_ARCHIVE: the frames a seatsim archive holds in /sensor
  * (sensor_archive.h), recognised by the HDF5 signature. */
 enum sns_format {
     SNS_AUTO, SNS_TEKSCAN, SNS_XSENSOR, SNS_DISCRETE, SNS_MATRIX, SNS_JSON,
-    SNS_ARCHIVE
+    SNS_ARCHIVE, SNS_PLIANCE
 };
 
 /* The pressure unit a file states.  SNS_RAW: uncalibrated counts. */
@@ -53,6 +55,11 @@ struct sns_layout {
 int sns_layout_load(const char *path, struct sns_layout **out, struct err *e);
 void sns_layout_free(struct sns_layout *l);
 
+/* Baseline taken off every cell (sensor_cells.c): none; the first frame's
+ * cell; each cell's minimum over the recording; a constant (file units).
+ * A reading below its baseline becomes 0. */
+enum sns_tare { SNS_TARE_NONE, SNS_TARE_FIRST, SNS_TARE_MIN, SNS_TARE_VALUE };
+
 struct sns_options {
     enum sns_format format;    /* SNS_AUTO: recognise from the content */
     const struct sns_layout *layout; /* discrete: required; not owned */
@@ -64,12 +71,17 @@ struct sns_options {
     long skip_lines;           /* discrete: leading lines to skip; -1 auto */
     int label_col;             /* discrete: 1-based field with a text label,
                                   0 none */
+    enum sns_tare tare;
+    double tare_value;         /* SNS_TARE_VALUE, file units */
+    int allow_negative;        /* 0: a negative reading is a data error */
 };
 void sns_options_init(struct sns_options *o);
 
 /* Set one option from its command-line text: name is "format" (tekscan,
- * xsensor, discrete, matrix, json), "pitch" (DU_M or DU_M:DV_M), "units" (raw, Pa,
- * kPa, mmHg), "skip" (lines, >= 0) or "label-field" (1-based field).
+ * xsensor, discrete, matrix, json, pliance), "pitch" (DU_M or DU_M:DV_M), "units" (raw, Pa,
+ * kPa, mmHg), "skip" (lines, >= 0), "label-field" (1-based field), "tare"
+ * (first, min or a number in the file's units) or "allow-negative" (arg
+ * unused).
  * ERR_USAGE with a message naming --NAME when arg is not valid. */
 int sns_option(struct sns_options *o, const char *name, const char *arg,
                struct err *e);
@@ -100,7 +112,11 @@ struct sns_frame {
     double vendor_std;        /* XSENSOR Std Dev. */
     double vendor_contact_m2; /* XSENSOR Contact Area */
     double vendor_total_m2;   /* XSENSOR Total Area */
-    double vendor_load_N;     /* XSENSOR Est. Load */
+    double vendor_load_N;     /* XSENSOR Est. Load; pliance force */
+    /* pliance: the vendor's centre of pressure, turned into the frame's
+     * picture coordinates (u from the left edge of column 1, v from the
+     * bottom edge of the last row), m */
+    double vendor_cop_u_m, vendor_cop_v_m;
 };
 
 struct sns_source;
@@ -136,7 +152,8 @@ long sns_find(const struct sns_source *s, long number);
 
 void sns_close(struct sns_source *s);
 
-/* Names: "tekscan", "xsensor", "discrete", "matrix", "json", "archive";
+/* Names: "tekscan", "xsensor", "discrete", "matrix", "json", "archive",
+ * "pliance";
  * "raw", "Pa", "kPa", "mmHg". */
 const char *sns_format_name(enum sns_format f);
 int sns_format_parse(const char *s, enum sns_format *out);
@@ -145,6 +162,13 @@ const char *sns_units_name(enum sns_units u);
 int sns_units_parse(const char *s, enum sns_units *out);
 /* Pascals per unit; NaN for raw. */
 double sns_units_Pa(enum sns_units u);
+
+/* What a comparison with raw counts cannot mean: into buf, a sentence
+ * when frame 1 is in raw counts and Pa_per_count is NaN, and when every
+ * cell of frame 1 reads above zero with no tare (a resting offset); empty
+ * when neither.  Reads frame 1 (sensor_cells.c). */
+int sns_count_warning(struct sns_source *s, double Pa_per_count, char *buf,
+                      size_t n, struct err *e);
 
 /* Where a mat lies on the backrest. */
 enum sns_up { SNS_UP_TOP, SNS_UP_BOTTOM, SNS_UP_LEFT, SNS_UP_RIGHT };
@@ -202,6 +226,12 @@ struct sns_frame_rec {
     double load_N;         /* sum of pressure x area; NaN for raw */
     double vendor_sum, vendor_mean, vendor_min, vendor_peak, vendor_std;
     double vendor_contact_m2, vendor_total_m2, vendor_load_N;
+    /* centre of pressure of the cells > 0 (pressure x area weights), in
+     * the frame's picture: u from the left edge of column 1, v from the
+     * bottom edge of the last row (a discrete layout: its u_m, v_m); NaN
+     * when no cell is > 0 */
+    double cop_u_m, cop_v_m;
+    double vendor_cop_u_m, vendor_cop_v_m;
 };
 void sns_frame_rec_fill(const struct sns_frame *f, struct sns_frame_rec *r);
 

@@ -79,6 +79,12 @@ extern const struct sns_reader sns_xsensor_reader;
 extern const struct sns_reader sns_discrete_reader;
 extern const struct sns_reader sns_matrix_reader;
 extern const struct sns_reader sns_json_reader;
+extern const struct sns_reader sns_pliance_reader;
+
+/* The pliance reader's sensor list, grid and force section
+ * (sensor_pliance.c). */
+struct sns_pliance;
+void sns_pliance_free(struct sns_pliance *p);
 
 #define SNS_MAX_PADS 8
 /* cells of one pad: 1024 x 1024, far above any mat made */
@@ -96,6 +102,11 @@ struct sns_source {
     struct sns_lines l;
     struct sns_archive *arch;      /* frames of an archive's /sensor, or NULL */
     float *arch_cells;             /* one frame read from it */
+    struct sns_pliance *pli;       /* pliance: its geometry, or NULL */
+    double *tare_cells[SNS_MAX_PADS]; /* --tare first|min: the baseline */
+    size_t tare_n[SNS_MAX_PADS];
+    int tare_ready;                /* the baseline is made */
+    int tare_busy;                 /* it is being made */
     FILE *owned;               /* closed at sns_close */
     const struct sns_reader *rd;
     struct sns_options opt;
@@ -128,6 +139,15 @@ struct sns_source {
 int sns_archive_source(struct sns_source **out, const char *path,
                        const struct sns_options *o, struct err *e);
 int sns_archive_block(struct sns_source *s, size_t index, struct err *e);
+
+/* Refuse a negative reading in the frame just read, unless allowed
+ * (ERR_DATA, FILE:LINE of the frame, the cell by row and column); make the
+ * --tare baseline if not yet made (sns_read does, at its first call); take
+ * it off the frame just read (sensor_cells.c). */
+int sns_cells_check(const struct sns_source *s, struct err *e);
+int sns_tare_prepare(struct sns_source *s, struct err *e);
+void sns_tare_apply(struct sns_source *s);
+void sns_tare_free(struct sns_source *s);
 
 /* Make pad k hold rows x cols cells (NaN-filled), reset its vendor
  * figures, set n_pads = k + 1 if larger. */

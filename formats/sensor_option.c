@@ -34,7 +34,8 @@ int sns_option(struct sns_options *o, const char *name, const char *arg,
         if (sns_format_parse(arg, &o->format) == 0)
             return 0;
         return err_set(e, ERR_USAGE, "--format: '%s' is not tekscan, "
-                       "xsensor, discrete, matrix, json or auto", arg);
+                       "xsensor, discrete, matrix, json, pliance or auto",
+                       arg);
     }
     if (strcmp(name, "units") == 0) {
         if (sns_units_parse(arg, &o->units) == 0) {
@@ -75,6 +76,25 @@ int sns_option(struct sns_options *o, const char *name, const char *arg,
         }
         return err_set(e, ERR_USAGE, "--label-field: '%s' is not a field "
                        "number from 1", arg);
+    }
+    if (strcmp(name, "tare") == 0) {
+        char *end;
+        double t;
+        if (strcmp(arg, "first") == 0 || strcmp(arg, "min") == 0) {
+            o->tare = arg[0] == 'f' ? SNS_TARE_FIRST : SNS_TARE_MIN;
+            return 0;
+        }
+        if (num(arg, &end, -1e9, 1e9, &t) == 0 && *end == '\0') {
+            o->tare = SNS_TARE_VALUE;
+            o->tare_value = t;
+            return 0;
+        }
+        return err_set(e, ERR_USAGE, "--tare: '%s' is not first, min or a "
+                       "reading from -1e9 to 1e9", arg);
+    }
+    if (strcmp(name, "allow-negative") == 0) {
+        o->allow_negative = 1;
+        return 0;
     }
     return err_set(e, ERR_INTERNAL, "unknown sensor option %s", name);
 }

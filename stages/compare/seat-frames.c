@@ -16,11 +16,13 @@
 static const char usage[] =
     "usage: seat-frames [--format F] [--layout FILE] [--pitch DU[:DV]]\n"
     "                   [--units U] [--skip N] [--label-field N]\n"
+    "                   [--tare first|min|VALUE] [--allow-negative]\n"
     "                   [--frames A[:B]] [--ascii] [-o FILE] FILE\n"
     "Read a pressure-mat export and write one `frame` record per frame and\n"
     "pad: what the reader found, beside the vendor's own figures.\n"
     "\n"
-    "  -f, --format F       tekscan, xsensor, discrete, matrix or json (PoPu)\n"
+    "  -f, --format F       tekscan, xsensor, discrete, matrix, json (PoPu)\n"
+    "                       or pliance (novel .asc)\n"
     "                       (default: recognised from the content; discrete\n"
     "                       when a layout is given and the file is neither\n"
     "                       export)\n"
@@ -33,6 +35,10 @@ static const char usage[] =
     "      --skip N         discrete: skip N leading lines (default: skip a\n"
     "                       first line with fewer fields than the second)\n"
     "      --label-field N  discrete: field N is a text label (column label)\n"
+    "      --tare first|min|VALUE  take a baseline off every cell: the first\n"
+    "                       frame's cell, the cell's minimum over the\n"
+    "                       recording, or VALUE (file units); below 0 -> 0\n"
+    "      --allow-negative keep negative readings (default: refused, 65)\n"
     "      --frames A[:B]   only the frames numbered A to B, as the file\n"
     "                       numbers them (default: all)\n"
     "  -a, --ascii          print each frame as a text map, not records\n"
@@ -45,7 +51,10 @@ static const char usage[] =
     "file's units),contact_cells,contact_mean (cells > 0),contact_m2,load_N\n"
     "(pressure x area; empty for raw counts), and the vendor's figures\n"
     "vendor_sum (Tekscan Raw Sum), vendor_mean, vendor_min, vendor_peak,\n"
-    "vendor_std, vendor_contact_m2, vendor_total_m2, vendor_load_N (XSENSOR).\n"
+    "vendor_std, vendor_contact_m2, vendor_total_m2, vendor_load_N (XSENSOR;\n"
+    "pliance: its force), then cop_u_m,cop_v_m (centre of pressure of the\n"
+    "cells > 0, from the left edge and the bottom row) and the vendor's\n"
+    "vendor_cop_u_m,vendor_cop_v_m (pliance).\n"
     "Exit status: 0 ok, 64 usage, 65 bad data (FILE:LINE: what was\n"
     "expected), 66 no input, 74 output error.\n";
 
@@ -65,6 +74,8 @@ static void parse(int argc, char **argv, struct opts *o)
         {"units", required_argument, NULL, 'U'},
         {"skip", required_argument, NULL, 'S'},
         {"label-field", required_argument, NULL, 'L'},
+        {"tare", required_argument, NULL, 'T'},
+        {"allow-negative", no_argument, NULL, 'N'},
         {"frames", required_argument, NULL, 'F'},
         {"ascii", no_argument, NULL, 'a'},
         {"output", required_argument, NULL, 'o'},
@@ -73,14 +84,16 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     static const char *const names[] = {"pitch", "units", "skip",
-                                        "label-field"};
+                                        "label-field", "tare",
+                                        "allow-negative"};
     struct err e = ERR_INIT;
     int c;
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":f:l:ao:hV", lo, NULL)) != -1) {
         const char *name = c == 'f' ? "format" : c == 'P' ? names[0]
                          : c == 'U' ? names[1] : c == 'S' ? names[2]
-                         : c == 'L' ? names[3] : NULL;
+                         : c == 'L' ? names[3] : c == 'T' ? names[4]
+                         : c == 'N' ? names[5] : NULL;
         if (name) {
             if (sns_option(&o->so, name, optarg, &e) != 0)
                 cli_usage_error("%s", e.msg);
