@@ -17,5 +17,6 @@ seat-compare --sensor "$f" --pitch 0.05 --tare min --calibration 100 --frames 1 
 [ -s err ] && { echo "warned with --tare and --calibration:"; cat err; fail=1; }
 printf '1,2\n3,4\n' > kpa.csv
 seat-compare --sensor kpa.csv --pitch 0.05 --units kPa stream.csv > /dev/null 2> err || { cat err; exit 1; }
-[ -s err ] && { echo "warned on a kPa file:"; cat err; fail=1; }
+# (a 2 x 2 mat may well be warned about for its few cells, not for counts)
+grep -q 'raw' err && { echo "warned of raw counts on a kPa file:"; cat err; fail=1; }
 exit $fail
