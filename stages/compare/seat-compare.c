@@ -11,6 +11,7 @@
 
 #include "atomic.h"
 #include "cli.h"
+#include "cli_place.h"
 #include "compare.h"
 #include "compare_series.h"
 #include "pl_compare_fig.h"
@@ -103,7 +104,7 @@ struct opts {
     double rate_Hz;      /* 0: none given */
     int summary;
     const char *png, *png_data, *series_png; /* figures, or NULL */
-    const char *layout, *place, *in, *out, *roi_text;
+    const char *layout, *in, *out, *roi_text;
     struct sns_options so;
     struct sns_place pl;
     struct cmp_roi roi;
@@ -175,8 +176,8 @@ static void sensor_list(struct opts *o, const char *list)
 static void parse(int argc, char **argv, struct opts *o)
 {
     enum { O_FRAMES = 256, O_LIST, O_RATE, O_SUMMARY, O_PNG, O_PNG_DATA,
-           O_SERIES_PNG, O_MEAN, O_PAD, O_REG, O_SHOW, O_PLACE, O_U0, O_V0,
-           O_UP, O_MIRROR, O_CAL, O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
+           O_SERIES_PNG, O_MEAN, O_PAD, O_REG, O_SHOW,
+           O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
            O_LABEL, O_TARE, O_NEG };
     static const struct option lo[] = {
         {"sensor", required_argument, NULL, 's'},
@@ -192,12 +193,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {"png", required_argument, NULL, O_PNG},
         {"png-data", required_argument, NULL, O_PNG_DATA},
         {"series-png", required_argument, NULL, O_SERIES_PNG},
-        {"place", required_argument, NULL, O_PLACE},
-        {"u0", required_argument, NULL, O_U0},
-        {"v0", required_argument, NULL, O_V0},
-        {"up", required_argument, NULL, O_UP},
-        {"mirror", no_argument, NULL, O_MIRROR},
-        {"calibration", required_argument, NULL, O_CAL},
+        CLI_PLACE_LONGOPTS,
         {"format", required_argument, NULL, O_FORMAT},
         {"layout", required_argument, NULL, 'l'},
         {"pitch", required_argument, NULL, O_PITCH},
@@ -213,9 +209,8 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     struct err e = ERR_INIT;
-    double u0 = NAN, v0 = NAN, cal = NAN;
-    int up_given = 0, mirror = 0;
-    enum sns_up up = SNS_UP_TOP;
+    struct cli_place place;
+    cli_place_init(&place);
     int c;
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":s:r:l:i:o:hV", lo, NULL)) != -1) {
@@ -249,18 +244,7 @@ static void parse(int argc, char **argv, struct opts *o)
         case O_PNG: o->png = optarg; break;
         case O_PNG_DATA: o->png_data = optarg; break;
         case O_SERIES_PNG: o->series_png = optarg; break;
-        case O_PLACE: o->place = optarg; break;
-        case O_U0: u0 = cli_opt_double(optarg, "--u0", -10, 10); break;
-        case O_V0: v0 = cli_opt_double(optarg, "--v0", -10, 10); break;
-        case O_UP:
-            if (sns_up_parse(optarg, &up) != 0)
-                cli_usage_error("--up: '%s' is not top, bottom, left or right",
-                                optarg);
-            up_given = 1;
-            break;
-        case O_MIRROR: mirror = 1; break;
-        case O_CAL: cal = cli_opt_double(optarg, "--calibration", 1e-12, 1e12);
-                    break;
+        CLI_PLACE_CASES: cli_place_option(&place, c, optarg); break;
         case 'l': o->layout = optarg; break;
         case 'i': o->in = optarg; break;
         case 'o': o->out = optarg; break;
@@ -281,21 +265,7 @@ static void parse(int argc, char **argv, struct opts *o)
         cli_usage_error("%s is an archive: seat-convert it to a stream", o->in);
     if (o->out && cli_is_h5_name(o->out))
         cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
-    if (o->place) {
-        if (sns_place_load(o->place, &o->pl, &e) != 0)
-            exit(cli_report(&e));
-    }
-    /* options win over the sidecar */
-    if (!isnan(u0))
-        o->pl.u0_m = u0;
-    if (!isnan(v0))
-        o->pl.v0_m = v0;
-    if (up_given)
-        o->pl.up = up;
-    if (mirror)
-        o->pl.mirror = 1;
-    if (!isnan(cal))
-        o->pl.Pa_per_count = cal;
+    cli_place_apply(&place, &o->pl); /* options win over the sidecar */
 }
 
 /* The frames to compare: one placed frame per (selected frame, pad), read

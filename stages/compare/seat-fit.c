@@ -12,6 +12,7 @@
 #include "atomic.h"
 #include "body_data.h"
 #include "cli.h"
+#include "cli_place.h"
 #include "compare_fit.h"
 #include "material_data.h"
 #include "schema.h"
@@ -97,7 +98,7 @@ static const struct fmt_schema fit_schema = {
     "fit", fit_fields, sizeof fit_fields / sizeof fit_fields[0]};
 
 struct opts {
-    const char *sensor, *layout, *place, *out, *roi_text;
+    const char *sensor, *layout, *out, *roi_text;
     const char *seat_mat, *body_mat;
     const char *copt[64];
     int nc;
@@ -161,9 +162,9 @@ static void postures_arg(const char *s, struct cmp_fit_spec *sp)
 
 static void parse(int argc, char **argv, struct opts *o)
 {
-    enum { O_FIT = 256, O_TR, O_RR, O_POSTURES, O_FRAMES, O_PAD, O_PLACE,
-           O_U0, O_V0, O_UP, O_MIRROR, O_CAL, O_FORMAT, O_PITCH, O_UNITS,
-           O_SKIP, O_LABEL, O_SEATMAT, O_BODYMAT, O_CASE };
+    enum { O_FIT = 256, O_TR, O_RR, O_POSTURES, O_FRAMES, O_PAD,
+           O_FORMAT, O_PITCH, O_UNITS, O_SKIP, O_LABEL, O_SEATMAT, O_BODYMAT,
+           O_CASE };
     static const struct option lo[] = {
         {"sensor", required_argument, NULL, 's'},
         {"fit", required_argument, NULL, O_FIT},
@@ -185,12 +186,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {"seat", required_argument, NULL, O_CASE},
         {"seat-material", required_argument, NULL, O_SEATMAT},
         {"body-material", required_argument, NULL, O_BODYMAT},
-        {"place", required_argument, NULL, O_PLACE},
-        {"u0", required_argument, NULL, O_U0},
-        {"v0", required_argument, NULL, O_V0},
-        {"up", required_argument, NULL, O_UP},
-        {"mirror", no_argument, NULL, O_MIRROR},
-        {"calibration", required_argument, NULL, O_CAL},
+        CLI_PLACE_LONGOPTS,
         {"format", required_argument, NULL, O_FORMAT},
         {"layout", required_argument, NULL, 'l'},
         {"pitch", required_argument, NULL, O_PITCH},
@@ -203,9 +199,9 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     struct err e = ERR_INIT;
-    double u0 = NAN, v0 = NAN, cal = NAN;
-    int up_given = 0, mirror = 0, li = 0, c;
-    enum sns_up up = SNS_UP_TOP;
+    struct cli_place place;
+    int li = 0, c;
+    cli_place_init(&place);
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":s:r:l:o:hV", lo, &li)) != -1) {
         const char *name = c == O_FORMAT ? "format" : c == O_PITCH ? "pitch"
@@ -241,18 +237,7 @@ static void parse(int argc, char **argv, struct opts *o)
             break;
         case O_SEATMAT: o->seat_mat = optarg; break;
         case O_BODYMAT: o->body_mat = optarg; break;
-        case O_PLACE: o->place = optarg; break;
-        case O_U0: u0 = cli_opt_double(optarg, "--u0", -10, 10); break;
-        case O_V0: v0 = cli_opt_double(optarg, "--v0", -10, 10); break;
-        case O_UP:
-            if (sns_up_parse(optarg, &up) != 0)
-                cli_usage_error("--up: '%s' is not top, bottom, left or right",
-                                optarg);
-            up_given = 1;
-            break;
-        case O_MIRROR: mirror = 1; break;
-        case O_CAL: cal = cli_opt_double(optarg, "--calibration", 1e-12, 1e12);
-                    break;
+        CLI_PLACE_CASES: cli_place_option(&place, c, optarg); break;
         case 'l': o->layout = optarg; break;
         case 'o': o->out = optarg; break;
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
@@ -267,18 +252,7 @@ static void parse(int argc, char **argv, struct opts *o)
         cli_usage_error("--sensor FILE is required");
     if (o->out && cli_is_h5_name(o->out))
         cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
-    if (o->place && sns_place_load(o->place, &o->pl, &e) != 0)
-        exit(cli_report(&e));
-    if (!isnan(u0))
-        o->pl.u0_m = u0;
-    if (!isnan(v0))
-        o->pl.v0_m = v0;
-    if (up_given)
-        o->pl.up = up;
-    if (mirror)
-        o->pl.mirror = 1;
-    if (!isnan(cal))
-        o->pl.Pa_per_count = cal;
+    cli_place_apply(&place, &o->pl); /* options win over the sidecar */
 }
 
 /* The model: datasets, the base case from the case options, its seat and
