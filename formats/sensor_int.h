@@ -154,4 +154,10 @@ void sns_tare_free(struct sns_source *s);
 int sns_pad_reset(struct sns_source *s, int k, size_t rows, size_t cols,
                   struct err *e);
 
+/* A one-pad block's frame: pad 0 reset to the source's rows x cols, its
+ * cell pitch the source's, numbered seq + 1 and placed at line; NULL on
+ * error (*e set). */
+struct sns_frame *sns_frame_begin(struct sns_source *s, long line,
+                                  struct err *e);
+
 #endif

@@ -211,13 +211,9 @@ static int json_block(struct sns_source *s, struct err *e)
     }
     s->blk_off = ftello(s->l.in) - 1;
     s->blk_line = s->l.no + 1;
-    if (sns_pad_reset(s, 0, s->rows, s->cols, e))
+    struct sns_frame *f = sns_frame_begin(s, s->blk_line, e);
+    if (f == NULL)
         return -1;
-    struct sns_frame *f = &s->pad[0];
-    f->frame = s->seq + 1;
-    f->line = s->blk_line;
-    f->du_m = s->du_m;
-    f->dv_m = s->dv_m;
     return readings(s, f, e) ? -1 : 1;
 }
 

@@ -53,13 +53,9 @@ static int mat_block(struct sns_source *s, struct err *e)
     s->blk_off = s->l.off;
     s->blk_line = s->l.no;
     s->n_pads = 0;
-    if (sns_pad_reset(s, 0, s->rows, s->cols, e))
+    struct sns_frame *f = sns_frame_begin(s, s->l.no, e);
+    if (f == NULL)
         return -1;
-    struct sns_frame *f = &s->pad[0];
-    f->frame = s->seq + 1;
-    f->line = s->l.no;
-    f->du_m = s->du_m;
-    f->dv_m = s->dv_m;
     for (size_t r = 0; r < s->rows; r++) {
         if (r > 0) {
             got = sns_lines_next(&s->l, e);

@@ -424,13 +424,9 @@ static int pli_block(struct sns_source *s, struct err *e)
     }
     s->blk_off = s->l.off;
     s->blk_line = s->l.no;
-    if (sns_pad_reset(s, 0, s->rows, s->cols, e))
+    struct sns_frame *f = sns_frame_begin(s, s->l.no, e);
+    if (f == NULL)
         return -1;
-    struct sns_frame *f = &s->pad[0];
-    f->frame = s->seq + 1;
-    f->line = s->l.no;
-    f->du_m = s->du_m;
-    f->dv_m = s->dv_m;
     if (sns_number(&s->l, p->tok[0], "time", &f->time_s, e))
         return -1;
     for (size_t i = 0; i < p->n_sensors; i++) {

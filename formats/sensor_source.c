@@ -116,6 +116,19 @@ int sns_pad_reset(struct sns_source *s, int k, size_t rows, size_t cols,
     return 0;
 }
 
+struct sns_frame *sns_frame_begin(struct sns_source *s, long line,
+                                  struct err *e)
+{
+    if (sns_pad_reset(s, 0, s->rows, s->cols, e))
+        return NULL;
+    struct sns_frame *f = &s->pad[0];
+    f->frame = s->seq + 1;
+    f->line = line;
+    f->du_m = s->du_m;
+    f->dv_m = s->dv_m;
+    return f;
+}
+
 /* Recognise the format from the first few kilobytes. */
 static enum sns_format detect(const char *buf, const struct sns_options *o)
 {

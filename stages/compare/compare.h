@@ -116,7 +116,7 @@ int cmp_patch_is_hertz(const struct seat_ellipse *el);
 double cmp_patch_rect_force_N(const struct seat_ellipse *el, double u0_m,
                               double u1_m, double v0_m, double v1_m);
 /* The mean pressure of n patches over the rectangle, Pa (the sum of their
- * forces over its area; cnt_rect_mean_Pa's values for Hertz patches). */
+ * forces over its area: cnt_rect_force_N for Hertz patches). */
 double cmp_rect_mean_Pa(const struct seat_ellipse *el, size_t n, double u0_m,
                         double u1_m, double v0_m, double v1_m);
 

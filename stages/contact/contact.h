@@ -37,11 +37,6 @@ int cnt_solve(const struct cnt_params *p, const struct seat_case *c,
  * (0 outside the ellipse). */
 double cnt_pressure_Pa(const struct seat_ellipse *el, double u_m, double v_m);
 
-/* The mean of eq 25, summed over n ellipses, over the rectangle
- * [u0, u1] x [v0, v1] (a sensel or a sensor footprint), Pa. */
-double cnt_rect_mean_Pa(const struct seat_ellipse *el, size_t n, double u0_m,
-                        double u1_m, double v0_m, double v1_m);
-
 /* --- the pieces cnt_solve is made of (exposed for tests and other stages) */
 
 /* Convergence of the two root finders.  CNT_K_TOL: Newton on eq 24 in

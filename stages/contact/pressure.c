@@ -229,14 +229,3 @@ double cnt_below_force_N(const struct seat_ellipse *el, double u0_m,
         return 0.0;
     return rect_force(&q, u0_m, u1_m, v_m, NAN);
 }
-
-double cnt_rect_mean_Pa(const struct seat_ellipse *el, size_t n, double u0_m,
-                        double u1_m, double v0_m, double v1_m)
-{
-    double area = (u1_m - u0_m) * (v1_m - v0_m), f = 0.0;
-    if (!(area > 0.0))
-        return 0.0;
-    for (size_t i = 0; i < n; i++)
-        f += cnt_rect_force_N(&el[i], u0_m, u1_m, v0_m, v1_m);
-    return f / area;
-}

@@ -219,7 +219,8 @@ static void grid_default_and_checks(void)
     CHECK(map_grid_check(&bad, &e) == ERR_DATA);
     /* the mean over a tiny rectangle at the centre is P0 */
     struct seat_ellipse el = ellipse(0.0, 0.2, 0.04, 0.02, 0, 6000);
-    CHECK_NEAR(cnt_rect_mean_Pa(&el, 1, -1e-5, 1e-5, 0.2 - 1e-5, 0.2 + 1e-5),
+    CHECK_NEAR(cnt_rect_force_N(&el, -1e-5, 1e-5, 0.2 - 1e-5, 0.2 + 1e-5) /
+                   (2e-5 * 2e-5),
                6000, 1e-6, 0);
     /* a degenerate (zero-load) ellipse adds nothing */
     struct seat_ellipse zero = ellipse(0.0, 0.2, 0.04, 0.02, 0, 6000);
