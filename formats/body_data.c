@@ -49,15 +49,6 @@ static int text(const struct fmt_table *t, size_t r, const char *col,
     return 0;
 }
 
-static int num(const struct fmt_table *t, size_t r, const char *col,
-               double lo, double hi, double *out, struct err *e)
-{
-    int c = fmt_table_require(t, col, e);
-    if (c < 0)
-        return ERR_DATA;
-    return fmt_table_num(t, r, c, lo, hi, out, e);
-}
-
 static int load_postures(const char *dir, struct seg_model *m, struct err *e)
 {
     static const char *const coef[SEG_SPINE_DEG + 1] = {
@@ -91,30 +82,34 @@ static int load_postures(const char *dir, struct seg_model *m, struct err *e)
             rc = fmt_table_num(t, r, c, -HUGE_VAL, HUGE_VAL, &p->p[i], e);
         }
         if (rc == 0)
-            rc = num(t, r, "x_lo_cm", 0, 1000, &p->x_lo_cm, e);
+            rc = fmt_table_num_named(t, r, "x_lo_cm", 0, 1000, &p->x_lo_cm, e);
         if (rc == 0)
-            rc = num(t, r, "x_hi_cm", p->x_lo_cm, 1000, &p->x_hi_cm, e);
+            rc = fmt_table_num_named(t, r, "x_hi_cm", p->x_lo_cm, 1000,
+                                     &p->x_hi_cm, e);
         if (rc == 0)
-            rc = num(t, r, "ref_stature_m", 0.5, BD_STATURE_MAX_M,
-                     &p->ref_stature_m, e);
+            rc = fmt_table_num_named(t, r, "ref_stature_m", 0.5,
+                                     BD_STATURE_MAX_M, &p->ref_stature_m, e);
         if (rc == 0)
-            rc = num(t, r, "leans_back", 0, 1, &lb, e);
+            rc = fmt_table_num_named(t, r, "leans_back", 0, 1, &lb, e);
         if (rc == 0 && lb != 0 && lb != 1)
             rc = bad_row(t, r, e, "column '%s': must be 0 or 1",
                          "leans_back");
         p->leans_back = lb == 1;
         if (rc == 0)
-            rc = num(t, r, "contact_lumbar_frac", 0, 1,
+            rc = fmt_table_num_named(t, r, "contact_lumbar_frac", 0, 1,
                      &p->contact_lumbar_frac, e);
         if (rc == 0)
-            rc = num(t, r, "contact_t2_frac", 0, 1, &p->contact_t2_frac, e);
+            rc = fmt_table_num_named(t, r, "contact_t2_frac", 0, 1,
+                                     &p->contact_t2_frac, e);
         if (rc == 0)
-            rc = num(t, r, "contact_t1_frac", 0, 1, &p->contact_t1_frac, e);
+            rc = fmt_table_num_named(t, r, "contact_t1_frac", 0, 1,
+                                     &p->contact_t1_frac, e);
         if (rc == 0)
-            rc = num(t, r, "contact_head_frac", 0, 1, &p->contact_head_frac,
-                     e);
+            rc = fmt_table_num_named(t, r, "contact_head_frac", 0, 1,
+                                     &p->contact_head_frac, e);
         if (rc == 0)
-            rc = num(t, r, "lumbar_v_frac", 0, 1, &p->lumbar_v_frac, e);
+            rc = fmt_table_num_named(t, r, "lumbar_v_frac", 0, 1,
+                                     &p->lumbar_v_frac, e);
         if (rc == 0 && p->x_hi_cm <= p->x_lo_cm)
             rc = bad_row(t, r, e, "column '%s': x range is empty", "x_hi_cm");
         for (size_t q = 0; q < r && rc == 0; q++)
@@ -151,7 +146,8 @@ static int load_table1(const char *dir, struct seg_model *m, struct err *e)
         }
         for (int i = 0; i < SEAT_N_SEG - 1 && rc == 0; i++) {
             snprintf(col, sizeof col, "theta%d_deg", i + 1);
-            rc = num(t, r, col, -180, 180, &p->theta_table_deg[i], e);
+            rc = fmt_table_num_named(t, r, col, -180, 180,
+                                     &p->theta_table_deg[i], e);
         }
     }
     for (size_t i = 0; i < m->n_postures && rc == 0; i++)
@@ -181,7 +177,8 @@ static int load_anthropometry(const char *dir, struct seg_model *m,
     for (size_t r = 0; r < t->n_rows && rc == 0; r++) {
         char name[SEAT_NAME_LEN], b[16];
         int i = (int)r;
-        if ((rc = num(t, r, "seg", 1, SEAT_N_SEG, &seg, e)) != 0)
+        if ((rc = fmt_table_num_named(t, r, "seg", 1, SEAT_N_SEG, &seg, e)) !=
+            0)
             break;
         if (seg != i + 1) {
             rc = bad_row(t, r, e, "column '%s': segments must run 1 to 9 "
@@ -195,15 +192,19 @@ static int load_anthropometry(const char *dir, struct seg_model *m,
                          "segment's name", name);
             break;
         }
-        rc = num(t, r, "mass_frac", 0, 1, &m->mass_frac[i], e);
+        rc = fmt_table_num_named(t, r, "mass_frac", 0, 1, &m->mass_frac[i], e);
         if (rc == 0)
-            rc = num(t, r, "len_frac", 0, 1, &m->len_frac[i], e);
+            rc =
+                fmt_table_num_named(t, r, "len_frac", 0, 1, &m->len_frac[i], e);
         if (rc == 0)
-            rc = num(t, r, "com_frac", 0, 1, &m->com_frac[i], e);
+            rc =
+                fmt_table_num_named(t, r, "com_frac", 0, 1, &m->com_frac[i], e);
         if (rc == 0)
-            rc = num(t, r, "lateral_frac", 0, 1, &m->lateral_frac[i], e);
+            rc = fmt_table_num_named(t, r, "lateral_frac", 0, 1,
+                                     &m->lateral_frac[i], e);
         if (rc == 0)
-            rc = num(t, r, "radius_h_frac", 0, 1, &m->radius_h_frac[i], e);
+            rc = fmt_table_num_named(t, r, "radius_h_frac", 0, 1,
+                                     &m->radius_h_frac[i], e);
         if (rc == 0)
             rc = text(t, r, "radius_basis", b, sizeof b, e);
         if (rc != 0)
@@ -245,14 +246,17 @@ static int load_bodies(const char *dir, struct seg_model *m, struct err *e)
         seg_body_unmeasured(b);
         rc = text(t, r, "name", b->name, sizeof b->name, e);
         if (rc == 0)
-            rc = num(t, r, "stature_m", 0, BD_STATURE_MAX_M, &b->stature_m,
-                     e);
+            rc = fmt_table_num_named(t, r, "stature_m", 0, BD_STATURE_MAX_M,
+                                     &b->stature_m, e);
         if (rc == 0)
-            rc = num(t, r, "mass_kg", 0, BD_MASS_MAX_KG, &b->mass_kg, e);
+            rc = fmt_table_num_named(t, r, "mass_kg", 0, BD_MASS_MAX_KG,
+                                     &b->mass_kg, e);
         if (rc == 0)
-            rc = num(t, r, "waist_m", 0, BD_GIRTH_MAX_M, &b->waist_m, e);
+            rc = fmt_table_num_named(t, r, "waist_m", 0, BD_GIRTH_MAX_M,
+                                     &b->waist_m, e);
         if (rc == 0)
-            rc = num(t, r, "chest_m", 0, BD_GIRTH_MAX_M, &b->chest_m, e);
+            rc = fmt_table_num_named(t, r, "chest_m", 0, BD_GIRTH_MAX_M,
+                                     &b->chest_m, e);
         if (rc == 0 && !(b->stature_m > 0 && b->mass_kg > 0 &&
                          b->waist_m > 0 && b->chest_m > 0))
             rc = bad_row(t, r, e, "body '%s': dimensions must be positive",

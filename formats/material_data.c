@@ -8,15 +8,6 @@
 #include "stream.h"
 #include "table.h"
 
-static int get(const struct fmt_table *t, size_t row, const char *col,
-               double lo, double hi, double *out, struct err *e)
-{
-    int c = fmt_table_require(t, col, e);
-    if (c < 0)
-        return ERR_DATA;
-    return fmt_table_num(t, row, c, lo, hi, out, e);
-}
-
 /* E(P) must stay positive over the valid range: check on a fine grid. */
 static int check_positive(const struct fmt_table *t, size_t row,
                           const struct seat_material *m, struct err *e)
@@ -45,10 +36,12 @@ static int read_row(const struct fmt_table *t, size_t row,
     memset(m, 0, sizeof *m);
     const char *name = fmt_table_cell(t, row, fmt_table_col(t, "name"));
     snprintf(m->name, sizeof m->name, "%s", name ? name : "");
-    if ((rc = get(t, row, "poisson", 0, 0.5, &m->poisson, e)) ||
-        (rc = get(t, row, "p_min_Pa", 0, 1e12, &m->p_min_Pa, e)) ||
-        (rc = get(t, row, "p_max_Pa", 0, 1e12, &m->p_max_Pa, e)) ||
-        (rc = get(t, row, "degree", 0, MAT_MAX_DEG, &deg, e)))
+    if ((rc = fmt_table_num_named(t, row, "poisson", 0, 0.5, &m->poisson, e)) ||
+        (rc = fmt_table_num_named(t, row, "p_min_Pa", 0, 1e12, &m->p_min_Pa,
+                                  e)) ||
+        (rc = fmt_table_num_named(t, row, "p_max_Pa", 0, 1e12, &m->p_max_Pa,
+                                  e)) ||
+        (rc = fmt_table_num_named(t, row, "degree", 0, MAT_MAX_DEG, &deg, e)))
         return rc;
     if (deg != floor(deg)) {
         err_set(e, ERR_DATA, "column 'degree': %g is not a whole number", deg);
@@ -70,7 +63,8 @@ static int read_row(const struct fmt_table *t, size_t row,
     for (int i = 0; i <= m->degree; i++) {
         char col[16];
         snprintf(col, sizeof col, "c%d", i);
-        if ((rc = get(t, row, col, -HUGE_VAL, HUGE_VAL, &m->coef[i], e)))
+        if ((rc = fmt_table_num_named(t, row, col, -HUGE_VAL, HUGE_VAL,
+                                      &m->coef[i], e)))
             return rc;
     }
     return check_positive(t, row, m, e);

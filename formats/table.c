@@ -249,6 +249,16 @@ int fmt_table_num(const struct fmt_table *t, size_t row, int col, double lo,
     return rc;
 }
 
+int fmt_table_num_named(const struct fmt_table *t, size_t row,
+                        const char *col, double lo, double hi, double *out,
+                        struct err *e)
+{
+    int c = fmt_table_require(t, col, e);
+    if (c < 0)
+        return ERR_DATA;
+    return fmt_table_num(t, row, c, lo, hi, out, e);
+}
+
 long fmt_table_find(const struct fmt_table *t, int key_col, const char *key)
 {
     for (size_t r = 0; r < t->n_rows; r++) {

@@ -47,6 +47,12 @@ const char *fmt_table_cell(const struct fmt_table *t, size_t row, int col);
 int fmt_table_num(const struct fmt_table *t, size_t row, int col, double lo,
                   double hi, double *out, struct err *e);
 
+/* fmt_table_num of the column named col, which must exist
+ * (fmt_table_require's error otherwise). */
+int fmt_table_num_named(const struct fmt_table *t, size_t row,
+                        const char *col, double lo, double hi, double *out,
+                        struct err *e);
+
 /* Find the row whose column key_col holds key; -1 if none. */
 long fmt_table_find(const struct fmt_table *t, int key_col, const char *key);
 
