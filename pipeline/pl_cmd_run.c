@@ -155,7 +155,6 @@ int pl_cmd_run(struct pl_opts *o)
     struct compare_ctx cc;
     struct pl_source src;
     struct fmt_archive *ar = NULL;
-    struct fmt_archive_info info;
     struct pl_run_opts ro;
     struct pl_run_stats st;
     struct err e = ERR_INIT;
@@ -192,13 +191,7 @@ int pl_cmd_run(struct pl_opts *o)
             cli_usage_error("%s", e.msg);
         return cli_report(&e);
     }
-    memset(&info, 0, sizeof info);
-    info.program = "seat-pipeline";
-    info.version = SEAT_VERSION;
-    info.command_line = o->command_line;
-    info.n_inputs = s.n_inputs;
-    info.input_paths = s.input_ptr;
-    if (fmt_archive_create(&ar, o->out_path, &info, &e) != 0) {
+    if (pl_setup_archive(&s, o->command_line, o->out_path, &ar, &e) != 0) {
         pl_source_close(&src);
         return cli_report(&e);
     }

@@ -255,7 +255,6 @@ int pl_cmd_paper(struct pl_opts *o)
     const char *out = o->out_path ? o->out_path : "results/paper.h5";
     struct pl_source src;
     struct fmt_archive *ar = NULL;
-    struct fmt_archive_info info;
     struct pl_run_opts ro;
     struct pl_run_stats st;
     struct cmp_metrics met;
@@ -297,13 +296,7 @@ int pl_cmd_paper(struct pl_opts *o)
 
     if ((rc = mkdir_parent(out, &e)) != 0)
         return cli_report(&e);
-    memset(&info, 0, sizeof info);
-    info.program = "seat-pipeline";
-    info.version = SEAT_VERSION;
-    info.command_line = o->command_line;
-    info.n_inputs = s.n_inputs;
-    info.input_paths = s.input_ptr;
-    if (fmt_archive_create(&ar, out, &info, &e) != 0)
+    if (pl_setup_archive(&s, o->command_line, out, &ar, &e) != 0)
         return cli_report(&e);
     pl_source_list(&src, cases, N_CASES);
     memset(&ro, 0, sizeof ro);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "seg_load.h"
+#include "archive.h"
 #include "cli.h"
 #include "material_data.h"
 #include "ws_seat_data.h"
@@ -182,4 +183,18 @@ int pl_setup_seat(void *vs, const struct seat_case *c,
     if ((rc = back_of(s, c->seat, back, e)) != 0)
         return rc;
     return SEAT_IS_SEAT_MODEL(c) ? whole_of(s, c->seat, whole, e) : 0;
+}
+
+int pl_setup_archive(const struct pl_setup *s, const char *command_line,
+                     const char *path, struct fmt_archive **ar,
+                     struct err *e)
+{
+    struct fmt_archive_info info;
+    memset(&info, 0, sizeof info);
+    info.program = "seat-pipeline";
+    info.version = SEAT_VERSION;
+    info.command_line = command_line;
+    info.n_inputs = s->n_inputs;
+    info.input_paths = s->input_ptr;
+    return fmt_archive_create(ar, path, &info, e);
 }

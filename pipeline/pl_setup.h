@@ -51,4 +51,11 @@ int pl_setup_seat(void *s, const struct seat_case *c,
 /* Record a file the run read (for the archive's checksums). */
 void pl_setup_input(struct pl_setup *s, const char *path);
 
+/* Create the run's archive at path: seat-pipeline's provenance (version,
+ * command_line) and the files recorded so far.  archive.h's errors. */
+struct fmt_archive;
+int pl_setup_archive(const struct pl_setup *s, const char *command_line,
+                     const char *path, struct fmt_archive **ar,
+                     struct err *e);
+
 #endif
