@@ -34,6 +34,7 @@
 #include "archive_int.h"
 #include "archive_maps.h"
 #include "csvline.h"
+#include "grow.h"
 
 #define AR_HISTORY_MAX 65536 /* bytes of provenance lines kept in history */
 #define AR_REFERENCES                                                      \
@@ -328,12 +329,11 @@ static long kind_find(const struct fmt_archive *ar, const char *name)
 static long kind_add(struct fmt_archive *ar, const char *name, struct err *e)
 {
     if (ar->n_kinds == ar->cap_kinds) {
-        size_t cap = ar->cap_kinds ? 2 * ar->cap_kinds : 8;
-        struct ar_kind *k = realloc(ar->kinds, cap * sizeof *k);
+        struct ar_kind *k =
+            seat_grow(ar->kinds, &ar->cap_kinds, ar->n_kinds, sizeof *k, 8);
         if (k == NULL)
             return -err_set(e, ERR_NOMEM, "out of memory");
         ar->kinds = k;
-        ar->cap_kinds = cap;
     }
     struct ar_kind *k = &ar->kinds[ar->n_kinds];
     memset(k, 0, sizeof *k);
@@ -497,12 +497,11 @@ static long variant_get(struct fmt_archive *ar, const char *kind, size_t n,
         return -err_set(e, ERR_DATA, "more than %d different headers",
                         AR_MAX_VARIANTS);
     if (ar->n_variants == ar->cap_variants) {
-        size_t cap = ar->cap_variants ? 2 * ar->cap_variants : 8;
-        struct ar_variant *v = realloc(ar->variants, cap * sizeof *v);
+        struct ar_variant *v = seat_grow(ar->variants, &ar->cap_variants,
+                                         ar->n_variants, sizeof *v, 8);
         if (v == NULL)
             return -err_set(e, ERR_NOMEM, "out of memory");
         ar->variants = v;
-        ar->cap_variants = cap;
     }
     long k = kind_find(ar, kind);
     if (k < 0 && (k = kind_add(ar, kind, e)) < 0)

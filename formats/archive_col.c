@@ -12,6 +12,7 @@
  * missing). */
 #include "archive.h"
 #include "archive_int.h"
+#include "grow.h"
 
 #include <errno.h>
 #include <math.h>
@@ -213,12 +214,11 @@ static int text_crc(struct ar_col *c, struct err *e)
         hsize_t row = c->n_file + i;
         if (row % AR_CRC_ROWS == 0) {
             if (c->n_crc == c->cap_crc) {
-                size_t cap = c->cap_crc ? 2 * c->cap_crc : 16;
-                uint32_t *p = realloc(c->crc, cap * sizeof *p);
+                uint32_t *p =
+                    seat_grow(c->crc, &c->cap_crc, c->n_crc, sizeof *p, 16);
                 if (p == NULL)
                     return err_set(e, ERR_NOMEM, "out of memory");
                 c->crc = p;
-                c->cap_crc = cap;
             }
             c->crc[c->n_crc++] = (uint32_t)crc32(0L, Z_NULL, 0);
         }

@@ -15,6 +15,7 @@
  * NAME is the source's file name (escaped) and the pad, "-2", "-3" ... when
  * the same name comes with another grid. */
 #include "archive_maps.h"
+#include "grow.h"
 
 #include <errno.h>
 #include <math.h>
@@ -196,12 +197,11 @@ static long set_add(struct ar_maps *m, hid_t file,
     if (m->sensor < 0 && (m->sensor = ar_group_create(file, "sensor")) < 0)
         return -err_set(e, ERR_IO, "cannot create /sensor in the archive");
     if (m->n_sets == m->cap_sets) {
-        size_t cap = m->cap_sets ? 2 * m->cap_sets : 4;
-        struct ar_frameset *s = realloc(m->sets, cap * sizeof *s);
+        struct ar_frameset *s =
+            seat_grow(m->sets, &m->cap_sets, m->n_sets, sizeof *s, 4);
         if (s == NULL)
             return -err_set(e, ERR_NOMEM, "out of memory");
         m->sets = s;
-        m->cap_sets = cap;
     }
     struct ar_frameset *s = &m->sets[m->n_sets];
     memset(s, 0, sizeof *s);

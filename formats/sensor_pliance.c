@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "units.h"
+#include "grow.h"
 
 struct pli_force {
     double t_s, force_N, x_cm, y_cm; /* x, y NaN: no centre */
@@ -71,12 +72,11 @@ static int tokens(struct sns_source *s, struct err *e)
         if (*q == '\0')
             return 0;
         if (p->n_tok == p->tok_cap) {
-            size_t cap = p->tok_cap ? 2 * p->tok_cap : 64;
-            char **t = realloc(p->tok, cap * sizeof *t);
+            char **t =
+                seat_grow(p->tok, &p->tok_cap, p->n_tok, sizeof *t, 64);
             if (t == NULL)
                 return err_set(e, ERR_NOMEM, "out of memory");
             p->tok = t;
-            p->tok_cap = cap;
         }
         p->tok[p->n_tok++] = q;
         while (*q != '\0' && *q != ' ' && *q != '\t')

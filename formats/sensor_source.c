@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
 #include "input.h"
 #include "sensor_archive.h"
 #include "units.h"
@@ -171,12 +172,10 @@ static int index_add(struct sns_source *s, off_t off, long line, long number,
                      struct err *e)
 {
     if (s->n == s->cap) {
-        size_t cap = s->cap ? 2 * s->cap : 256;
-        struct sns_index *p = realloc(s->idx, cap * sizeof *p);
+        struct sns_index *p = seat_grow(s->idx, &s->cap, s->n, sizeof *p, 256);
         if (p == NULL)
             return err_set(e, ERR_NOMEM, "out of memory");
         s->idx = p;
-        s->cap = cap;
     }
     s->idx[s->n].off = off;
     s->idx[s->n].line = line;

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "csvline.h"
+#include "grow.h"
 #include "id_set.h"
 
 struct hdr_node {
@@ -685,12 +686,11 @@ static int ensure_header(struct fmt_writer *wr, const char *kind, size_t n,
     }
     if (k == NULL) {
         if (wr->n_kinds == wr->cap_kinds) {
-            size_t cap = wr->cap_kinds ? 2 * wr->cap_kinds : 8;
-            void *q = realloc(wr->kinds, cap * sizeof *wr->kinds);
+            void *q = seat_grow(wr->kinds, &wr->cap_kinds, wr->n_kinds,
+                                sizeof *wr->kinds, 8);
             if (q == NULL)
                 return err_set(e, ERR_NOMEM, "out of memory");
             wr->kinds = q;
-            wr->cap_kinds = cap;
         }
         k = &wr->kinds[wr->n_kinds++];
         memset(k, 0, sizeof *k);
@@ -774,14 +774,12 @@ static int group_add(struct fmt_group *g, struct fmt_record *r,
                      struct err *e)
 {
     if (g->n == g->cap) {
-        size_t cap = g->cap ? 2 * g->cap : 32;
-        void *q = realloc(g->recs, cap * sizeof *g->recs);
+        void *q = seat_grow(g->recs, &g->cap, g->n, sizeof *g->recs, 32);
         if (q == NULL) {
             fmt_record_free(r);
             return err_set(e, ERR_NOMEM, "out of memory");
         }
         g->recs = q;
-        g->cap = cap;
     }
     g->recs[g->n++] = r;
     return 0;

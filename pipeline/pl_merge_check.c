@@ -19,6 +19,7 @@
 #include "archive.h"
 #include "archive_int.h"
 #include "cli.h"
+#include "grow.h"
 
 #define KEY_BYTES 65536
 #define SHOW_MAX 10 /* problems named one by one; then a count */
@@ -144,12 +145,10 @@ static int id_add(struct id_list *l, const char *p, size_t len,
                   const char *shard)
 {
     if (l->n == l->cap) {
-        size_t cap = l->cap ? 2 * l->cap : 4096;
-        struct case_ref *v = realloc(l->v, cap * sizeof *v);
+        struct case_ref *v = seat_grow(l->v, &l->cap, l->n, sizeof *v, 4096);
         if (v == NULL)
             return -1;
         l->v = v;
-        l->cap = cap;
     }
     char *id = malloc(len + 1);
     if (id == NULL)

@@ -42,6 +42,7 @@
 #include "archive.h"
 #include "archive_int.h"
 #include "atomic.h"
+#include "grow.h"
 #include "pl_signal.h"
 #include "vds_check.h"
 
@@ -127,12 +128,11 @@ static long obj_find(const struct vds *v, const char *path)
 static struct vobj *obj_add(struct vds *v, const char *path, int is_group)
 {
     if (v->n_obj == v->cap_obj) {
-        size_t cap = v->cap_obj ? 2 * v->cap_obj : 64;
-        struct vobj *o = realloc(v->obj, cap * sizeof *o);
+        struct vobj *o =
+            seat_grow(v->obj, &v->cap_obj, v->n_obj, sizeof *o, 64);
         if (o == NULL)
             return NULL;
         v->obj = o;
-        v->cap_obj = cap;
     }
     struct vobj *o = &v->obj[v->n_obj];
     memset(o, 0, sizeof *o);

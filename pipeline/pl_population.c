@@ -12,6 +12,7 @@
 
 #include "ansur2.h"
 #include "gnuplot.h"
+#include "grow.h"
 #include "pl_fig.h"
 #include "units.h"
 
@@ -74,12 +75,10 @@ int pl_pop_on_case(void *ctx, const struct pl_result *r, struct err *e)
     if (p->next && (rc = p->next(p->next_ctx, r, e)) != 0)
         return rc;
     if (p->n == p->cap) {
-        size_t cap = p->cap ? 2 * p->cap : 1024;
-        struct pl_pop_case *c = realloc(p->c, cap * sizeof *c);
+        struct pl_pop_case *c = seat_grow(p->c, &p->cap, p->n, sizeof *c, 1024);
         if (c == NULL)
             return err_set(e, ERR_NOMEM, "population summary: out of memory");
         p->c = c;
-        p->cap = cap;
     }
     struct pl_pop_case *c = &p->c[p->n++];
     memset(c, 0, sizeof *c);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
 #include "stream.h"
 #include "tui.h"
 
@@ -13,12 +14,10 @@ static int add(struct tui_fit *f, const struct tui_fit_entry *x, size_t *cap,
                struct err *e)
 {
     if (f->n == *cap) {
-        size_t c = *cap ? 2 * *cap : 256;
-        struct tui_fit_entry *p = realloc(f->e, c * sizeof *p);
+        struct tui_fit_entry *p = seat_grow(f->e, cap, f->n, sizeof *p, 256);
         if (p == NULL)
             return err_set(e, ERR_NOMEM, "out of memory");
         f->e = p;
-        *cap = c;
     }
     f->e[f->n++] = *x;
     return 0;

@@ -1,6 +1,7 @@
 /* compare_frame.c - the placed frame (a list of backrest cells) and the
  * region of interest (compare.h). */
 #include "compare.h"
+#include "grow.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -24,12 +25,10 @@ int cmp_frame_add(struct cmp_frame *f, const struct cmp_cell *c,
                   struct err *e)
 {
     if (f->n == f->cap) {
-        size_t cap = f->cap ? 2 * f->cap : 64;
-        struct cmp_cell *p = realloc(f->cell, cap * sizeof *p);
+        struct cmp_cell *p = seat_grow(f->cell, &f->cap, f->n, sizeof *p, 64);
         if (p == NULL)
             return err_set(e, ERR_NOMEM, "out of memory");
         f->cell = p;
-        f->cap = cap;
     }
     f->cell[f->n++] = *c;
     return 0;
