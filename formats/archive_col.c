@@ -335,20 +335,18 @@ out:
     return d;
 }
 
-/* Write n rows of buf (memory type mtype) at row `at` of d, extending it. */
-static int dset_append(hid_t d, hsize_t at, hsize_t n, hid_t mtype,
-                       const void *buf)
+int ar_dset_write_at(hid_t d, int rank, const hsize_t *size,
+                     const hsize_t *start, const hsize_t *count, hid_t mtype,
+                     const void *buf)
 {
-    hsize_t size = at + n;
-    if (n == 0)
-        return 0;
-    if (H5Dset_extent(d, &size) < 0)
+    if (H5Dset_extent(d, size) < 0)
         return -1;
     hid_t fs = H5Dget_space(d);
-    hid_t ms = H5Screate_simple(1, &n, NULL);
+    hid_t ms = H5Screate_simple(rank, count, NULL);
     int rc = -1;
     if (fs >= 0 && ms >= 0 &&
-        H5Sselect_hyperslab(fs, H5S_SELECT_SET, &at, NULL, &n, NULL) >= 0 &&
+        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) >=
+            0 &&
         H5Dwrite(d, mtype, ms, fs, H5P_DEFAULT, buf) >= 0)
         rc = 0;
     if (fs >= 0)
@@ -356,6 +354,16 @@ static int dset_append(hid_t d, hsize_t at, hsize_t n, hid_t mtype,
     if (ms >= 0)
         H5Sclose(ms);
     return rc;
+}
+
+/* Write n rows of buf (memory type mtype) at row `at` of d, extending it. */
+static int dset_append(hid_t d, hsize_t at, hsize_t n, hid_t mtype,
+                       const void *buf)
+{
+    hsize_t size = at + n;
+    if (n == 0)
+        return 0;
+    return ar_dset_write_at(d, 1, &size, &at, &n, mtype, buf);
 }
 
 /* errno is cleared before each flush: what the write left names the

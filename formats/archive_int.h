@@ -149,6 +149,12 @@ hid_t ar_group_create(hid_t loc, const char *name);
  * chunked, chunks of chunk[rank] with deflate and Fletcher32. */
 hid_t ar_dcpl(int chunked, int rank, const hsize_t *chunk);
 
+/* Extend d to size[rank] and write buf (memory type mtype) into the block
+ * count[rank] at start[rank].  0 or -1. */
+int ar_dset_write_at(hid_t d, int rank, const hsize_t *size,
+                     const hsize_t *start, const hsize_t *count, hid_t mtype,
+                     const void *buf);
+
 /* A fixed-length string type of size w (NUL-terminated, UTF-8): the text
  * of archives written before format_version 2. */
 hid_t ar_str_type(size_t w);

@@ -15,13 +15,14 @@
  * NAME is the source's file name (escaped) and the pad, "-2", "-3" ... when
  * the same name comes with another grid. */
 #include "archive_maps.h"
-#include "grow.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "grow.h"
 
 void ar_maps_init(struct ar_maps *m)
 {
@@ -67,20 +68,8 @@ int ar_slab_append(hid_t d, hsize_t at, size_t rows, size_t cols,
 {
     hsize_t size[3] = {at + 1, rows, cols};
     hsize_t start[3] = {at, 0, 0}, count[3] = {1, rows, cols};
-    if (H5Dset_extent(d, size) < 0)
-        return -1;
-    hid_t fs = H5Dget_space(d);
-    hid_t ms = H5Screate_simple(3, count, NULL);
-    int rc = -1;
-    if (fs >= 0 && ms >= 0 &&
-        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) >= 0 &&
-        H5Dwrite(d, H5T_NATIVE_FLOAT, ms, fs, H5P_DEFAULT, cells) >= 0)
-        rc = 0;
-    if (fs >= 0)
-        H5Sclose(fs);
-    if (ms >= 0)
-        H5Sclose(ms);
-    return rc;
+    return ar_dset_write_at(d, 3, size, start, count, H5T_NATIVE_FLOAT,
+                            cells);
 }
 
 int ar_slab_append_zip(struct ar_zip *z, hid_t d, hsize_t at, size_t rows,
