@@ -1,9 +1,7 @@
 /* pl_signal.c - SIGINT/SIGTERM handling for the driver (see pl_signal.h). */
 #include "pl_signal.h"
 
-#include <stdio.h>
-#include <string.h>
-#include <unistd.h>
+#include "cli_signal.h"
 
 volatile sig_atomic_t pl_signal_flag;
 
@@ -14,12 +12,7 @@ static void on_signal(int sig)
 
 void pl_signal_install(void)
 {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    cli_on_stop_signals(on_signal, 0);
 }
 
 int pl_signal_exit(void)

@@ -4,12 +4,12 @@
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
-#include <string.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "tui_color.h"
 #include "tui_term.h"
+#include "cli_signal.h"
 
 #define KEY_TIMEOUT_MS 250 /* how often the loop looks at signal flags */
 
@@ -32,13 +32,7 @@ static void restore_terminal(void)
 
 static void catch_signals(void)
 {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
+    cli_on_stop_signals(on_signal, 1);
     signal(SIGPIPE, SIG_IGN);
 }
 
