@@ -6,12 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "case_opts.h"
 #include "cli.h"
 #include "csvline.h"
 #include "pl_cmd.h"
 #include "pl_source.h"
 
-const char pl_usage_run[] =
+static const char usage_run_head[] =
     "usage: seat-pipeline [run] [CASE OPTIONS | -i CASES] -o FILE.h5 [OPTIONS]\n"
     "       seat-pipeline paper [--datasets DIR] [--sensor-root DIR] -o FILE.h5\n"
     "                           [--figures DIR]\n"
@@ -21,25 +22,11 @@ const char pl_usage_run[] =
     "--sensor) in one process and write one HDF5 archive.\n"
     "\n"
     "Case options, as seat-segment takes them (lists comma-separated, ranges\n"
-    "LO:HI:STEP inclusive); the sweep is their cartesian product, ids c000001...:\n"
-    "      --posture LIST     normal, erected, slouched (default normal)\n"
-    "      --recline LIST     degrees, 90-180 (default 135)\n"
-    "      --body LIST        bodies of datasets/bodies.csv (default paper)\n"
-    "                         or survey percentiles: female-p05, male-p50,\n"
-    "                         male-p95, ansur2:SEX:pP (e.g. ansur2:female:p25)\n"
-    "      --population ansur2[:female|:male]  one case per ANSUR II subject\n"
-    "                         instead of --body (body column ansur2:SEX:ID);\n"
-    "                         prints and draws the population summary\n"
-    "      --sample N, --seed S  N subjects drawn at random (seed S, default\n"
-    "                         1; the same seed gives the same sample)\n"
-    "      --stature-m M, --mass-kg KG, --waist-m M, --chest-m M\n"
-    "                         override that dimension of every body (\"custom\")\n"
-    "      --tilt LIST        eq 32's a, the left side's share (default 0.5)\n"
-    "      --friction LIST    backrest friction coefficient (default 0.3)\n"
-    "      --seat LIST        seats of datasets/seats or surface files\n"
-    "                         (default economy)\n"    "      --model LIST       paper (the paper's backrest chain, default) or\n"
-    "                         seat (the whole seat: pan, backrest, floor;\n"
-    "                         its cases get a seat-pan map, /maps/pan)\n"
+    "LO:HI:STEP inclusive); the sweep is their cartesian product, ids c000001...;\n"
+    "a --population run prints and draws the population summary, and a\n"
+    "--model seat case gets a seat-pan map (/maps/pan):\n";
+
+static const char usage_run_tail[] =
     "  -i, --input FILE       a case file: the `case` records of a stream\n"
     "\n"
     "Options:\n"
@@ -97,7 +84,7 @@ const char pl_usage_paper[] =
 enum {
     OPT_DATASETS = 256, OPT_GRID, OPT_NO_MAPS, OPT_SENSOR, OPT_LAYOUT,
     OPT_SHARD, OPT_PIPES, OPT_VERSION, OPT_ROOT, OPT_FIGURES, OPT_PROGRESS,
-    OPT_NO_PROGRESS, OPT_CASE, OPT_ROI, OPT_STATS
+    OPT_NO_PROGRESS, OPT_ROI, OPT_STATS
 };
 
 /* The environment is hostile: show at most 40 printable characters. */
@@ -217,7 +204,7 @@ int pl_opts_sweep_key(const struct pl_opts *o, char **out)
 
 void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
 {
-    static const struct option longopts[] = {
+    static const struct option own[] = {
         {"input", required_argument, NULL, 'i'},
         {"output", required_argument, NULL, 'o'},
         {"datasets", required_argument, NULL, OPT_DATASETS},
@@ -238,28 +225,29 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         {"no-progress", no_argument, NULL, OPT_NO_PROGRESS},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, OPT_VERSION},
-        {"posture", required_argument, NULL, OPT_CASE},
-        {"recline", required_argument, NULL, OPT_CASE},
-        {"body", required_argument, NULL, OPT_CASE},
-        {"stature-m", required_argument, NULL, OPT_CASE},
-        {"mass-kg", required_argument, NULL, OPT_CASE},
-        {"waist-m", required_argument, NULL, OPT_CASE},
-        {"chest-m", required_argument, NULL, OPT_CASE},
-        {"tilt", required_argument, NULL, OPT_CASE},
-        {"friction", required_argument, NULL, OPT_CASE},
-        {"seat", required_argument, NULL, OPT_CASE},
-        {"population", required_argument, NULL, OPT_CASE},
-        {"sample", required_argument, NULL, OPT_CASE},
-        {"seed", required_argument, NULL, OPT_CASE},
-        {"model", required_argument, NULL, OPT_CASE},
         {NULL, 0, NULL, 0},
     };
-    int c, idx;
+    struct option longopts[sizeof own / sizeof own[0] + 32];
+    char shorts[64];
+    int c;
 
     memset(o, 0, sizeof *o);
     o->cell_mm = PL_DEFAULT_CELL_MM;
     o->progress = -1;
-    while ((c = getopt_long(argc, argv, ":i:o:j:nqhV", longopts, &idx)) != -1) {
+    cli_caseopts_longopts(own, CLI_CASEOPTS_SWEEP, longopts,
+                          sizeof longopts / sizeof longopts[0]);
+    cli_caseopts_optstring(":i:o:j:nqhV", CLI_CASEOPTS_SWEEP, shorts,
+                           sizeof shorts);
+    while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
+        const struct seg_caseopt *co = cli_caseopt_of(c);
+        if (co != NULL) {
+            if (is_paper)
+                cli_usage_error("paper: --%s: the paper job fixes its cases",
+                                co->name);
+            if (pl_sweep_opt(&o->sweep, co->name, optarg) < 0)
+                cli_usage_error("too many case options");
+            continue;
+        }
         switch (c) {
         case 'i': o->in_path = optarg; break;
         case 'o': o->out_path = optarg; break;
@@ -287,17 +275,16 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         case OPT_PROGRESS: o->progress = 1; break;
         case OPT_NO_PROGRESS: o->progress = 0; break;
         case 'h':
-            fputs(is_paper ? pl_usage_paper : pl_usage_run, stdout);
+            if (is_paper) {
+                fputs(pl_usage_paper, stdout);
+            } else {
+                fputs(usage_run_head, stdout);
+                cli_caseopts_help(stdout, CLI_CASEOPTS_SWEEP, 25);
+                fputs(usage_run_tail, stdout);
+            }
             exit(cli_close_stdout());
         case 'V':
         case OPT_VERSION: exit(cli_version());
-        case OPT_CASE:
-            if (is_paper)
-                cli_usage_error("paper: --%s: the paper job fixes its cases",
-                                longopts[idx].name);
-            if (pl_sweep_opt(&o->sweep, longopts[idx].name, optarg) < 0)
-                cli_usage_error("too many case options");
-            break;
         default: cli_bad_option(c, argv);
         }
     }

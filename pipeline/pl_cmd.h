@@ -20,7 +20,6 @@ int pl_cmd_merge(int argc, char **argv);
 int pl_cmd_ingest(int argc, char **argv);
 
 /* Help texts (stdout). */
-extern const char pl_usage_run[];
 extern const char pl_usage_paper[];
 
 #endif

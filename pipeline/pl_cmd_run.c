@@ -64,18 +64,6 @@ static int compare_case(void *vc, const struct pl_result *r, struct err *e)
 static struct fmt_ansur2 pop_bodies;
 static struct pl_pop pop_sum;
 
-/* Survey percentile bodies named by --body join the model's bodies. */
-static int sweep_bodies(const struct pl_opts *o, struct pl_setup *s,
-                        struct err *e)
-{
-    for (int i = 0; i + 1 < o->sweep.argc; i += 2)
-        if (strcmp(o->sweep.argv[i], "body") == 0 &&
-            fmt_ansur2_bodies_add(s->datasets, &s->seg, o->sweep.argv[i + 1],
-                                  e) != 0)
-            return e->code;
-    return 0;
-}
-
 /* --population [--sample N --seed S]: the subjects become the body axis. */
 static int sweep_population(const struct pl_opts *o, struct pl_setup *s,
                             struct seg_caseset *set, struct err *e)
@@ -101,8 +89,7 @@ static int open_source(struct pl_opts *o, struct pl_setup *s,
             pl_setup_input(s, o->in_path);
     } else {
         static struct seg_caseset set;
-        if (sweep_bodies(o, s, e) != 0 ||
-            pl_sweep_build(&o->sweep, &s->seg, &set, e) != 0 ||
+        if (pl_sweep_build(&o->sweep, s->datasets, &s->seg, &set, e) != 0 ||
             sweep_population(o, s, &set, e) != 0)
             return e->code;
         pl_source_sweep(src, &set);
@@ -170,7 +157,7 @@ int pl_cmd_run(struct pl_opts *o)
     if (o->dry_run) {
         /* the plan of a sweep the run would refuse is refused too */
         static struct seg_caseset set;
-        if (!o->in_path && pl_sweep_build(&o->sweep, &s.seg, &set, &e) != 0) {
+        if (!o->in_path && pl_sweep_build(&o->sweep, s.datasets, &s.seg, &set, &e) != 0) {
             if (e.code == ERR_USAGE)
                 cli_usage_error("%s", e.msg);
             return cli_report(&e);

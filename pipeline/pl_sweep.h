@@ -23,17 +23,18 @@ struct pl_sweep {
  * return 1; 0 if it is not one; -1 if there are too many. */
 int pl_sweep_opt(struct pl_sweep *sw, const char *opt, const char *val);
 
-/* Build the cartesian product: the segment stage's default case
- * (seg_caseset_default), then each option in the order typed through
- * seg_caseset_parse, exactly as seat-segment does.  ERR_USAGE naming the
- * option for a malformed list or an unknown name. */
-int pl_sweep_build(const struct pl_sweep *sw, const struct seg_model *m,
-                   struct seg_caseset *out, struct err *e);
+/* Build the cartesian product as seat-segment does (cli_caseargs_build:
+ * survey bodies named by --body join m's bodies, each option in the order
+ * typed, every seat loads).  ERR_USAGE naming the option for a malformed
+ * list, a value out of range, an unknown name or seat. */
+int pl_sweep_build(const struct pl_sweep *sw, const char *datasets,
+                   struct seg_model *m, struct seg_caseset *out,
+                   struct err *e);
 
 /* The population options among sw's (--population, --sample, --seed; the
- * build above skips them) into *po.  ERR_USAGE for a malformed number or
- * --population beside --body or a dimension override. */
-#define PL_SAMPLE_MAX 1000000UL
+ * build above skips them) into *po (cli_caseargs_population).  ERR_USAGE
+ * for a malformed number or --population beside --body or a body
+ * measure. */
 int pl_sweep_population(const struct pl_sweep *sw,
                         struct fmt_population_opts *po, struct err *e);
 

@@ -12,13 +12,14 @@
 #include <unistd.h>
 
 #include "seg_load.h"
+#include "case_opts.h"
 #include "cli.h"
 #include "material_data.h"
 #include "tui.h"
 #include "tui_term.h"
 #include "ws_seat_data.h"
 
-static const char usage[] =
+static const char usage_head[] =
     "usage: seat-tui [CASE OPTIONS] [--sensor FILE [--frame N]] [--roi V0:V1[,U0:U1]]\n"
     "       seat-tui -i ARCHIVE.h5 [CASE OPTIONS] [--frame N] ...\n"
     "       seat-tui --dump [--size COLSxROWS] [CASE OPTIONS] ...\n"
@@ -26,19 +27,10 @@ static const char usage[] =
     "Step through recline angles, postures, bodies, tilt and friction and see the\n"
     "backrest pressure map change at once, beside a recorded sensor frame.\n"
     "\n"
-    "Case (as seat-segment):\n"
-    "  --posture NAME      normal, erected or slouched (default normal)\n"
-    "  --recline DEG       recline angle phi, 90..180 deg (default 135)\n"
-    "  --body NAME         a named body of datasets/bodies.csv (default paper:\n"
-    "                      the paper's subject, 1.75 m, 85 kg)\n"
-    "  --stature-m M, --mass-kg KG, --waist-m M, --chest-m M\n"
-    "                      a custom body (starting from the named one)\n"
-    "  --tilt A            eq 32's a, share of each load on the left, 0..1\n"
-    "                      (default 0.5)\n"
-    "  --friction U        friction coefficient of eq 11, 0..2 (default 0.3)\n"
-    "  --seat NAME|FILE    the seat (default: the model's seat)\n"
-    "  --model NAME        paper (the paper's backrest chain, default) or seat\n"
-    "                      (the whole seat: pan, backrest, floor); key m toggles\n"
+    "Case, as seat-segment takes them (one value each: the screen shows one\n"
+    "case, the keys step through the others):\n";
+
+static const char usage_tail[] =
     "  --seat-material FILE, --body-material FILE\n"
     "                      E(P) materials files (default datasets/materials/\n"
     "                      paper-cushion.csv and paper-tissue.csv)\n"
@@ -77,17 +69,15 @@ static const char usage[] =
     "? help, q quit.  NO_COLOR or TERM=vt100 draws the maps with characters.\n";
 
 enum {
-    OPT_POSTURE = 256, OPT_RECLINE, OPT_BODY, OPT_STATURE, OPT_MASS,
-    OPT_WAIST, OPT_CHEST, OPT_TILT, OPT_FRICTION, OPT_SEAT, OPT_SEAT_MAT,
-    OPT_BODY_MAT, OPT_SENSOR, OPT_LAYOUT, OPT_PLACE, OPT_FORMAT, OPT_FRAME,
+    OPT_SEAT_MAT = 256, OPT_BODY_MAT, OPT_SENSOR, OPT_LAYOUT, OPT_PLACE, OPT_FORMAT, OPT_FRAME,
     OPT_PAD, OPT_ROI, OPT_SCALE, OPT_DUMP, OPT_SIZE, OPT_BENCH, OPT_VERSION,
-    OPT_FIT, OPT_MODEL,
+    OPT_FIT,
 };
 
 struct opts {
-    const char *posture, *body, *seat, *seat_mat, *body_mat;
-    double recline_deg, tilt, friction;
-    double stature_m, mass_kg, waist_m, chest_m; /* NaN: from the body */
+    struct cli_caseargs ca; /* the case options as typed */
+    const char *seat;       /* the case's seat unless the model's own */
+    const char *seat_mat, *body_mat;
     struct tui_sensor_opts sensor;
     const char *roi;
     const char *fit;
@@ -95,7 +85,6 @@ struct opts {
     int dump;
     long bench;
     int cols, rows;
-    const char *model; /* NULL: paper */
 };
 
 static void parse_size(const char *s, int *cols, int *rows)
@@ -112,18 +101,7 @@ static void parse_size(const char *s, int *cols, int *rows)
 
 static void parse(int argc, char **argv, struct opts *o)
 {
-    static const struct option longopts[] = {
-        {"posture", required_argument, NULL, OPT_POSTURE},
-        {"recline", required_argument, NULL, OPT_RECLINE},
-        {"body", required_argument, NULL, OPT_BODY},
-        {"stature-m", required_argument, NULL, OPT_STATURE},
-        {"mass-kg", required_argument, NULL, OPT_MASS},
-        {"waist-m", required_argument, NULL, OPT_WAIST},
-        {"chest-m", required_argument, NULL, OPT_CHEST},
-        {"tilt", required_argument, NULL, OPT_TILT},
-        {"friction", required_argument, NULL, OPT_FRICTION},
-        {"seat", required_argument, NULL, OPT_SEAT},
-        {"model", required_argument, NULL, OPT_MODEL},
+    static const struct option own[] = {
         {"seat-material", required_argument, NULL, OPT_SEAT_MAT},
         {"body-material", required_argument, NULL, OPT_BODY_MAT},
         {"sensor", required_argument, NULL, OPT_SENSOR},
@@ -143,26 +121,20 @@ static void parse(int argc, char **argv, struct opts *o)
         {"version", no_argument, NULL, OPT_VERSION},
         {NULL, 0, NULL, 0},
     };
+    struct option longopts[sizeof own / sizeof own[0] + 32];
+    char shorts[64];
     int c, size_given = 0;
     const char *archive = NULL;
-    while ((c = getopt_long(argc, argv, ":hVi:", longopts, NULL)) != -1) {
+    cli_caseopts_longopts(own, CLI_CASEOPTS_ONE, longopts,
+                          sizeof longopts / sizeof longopts[0]);
+    cli_caseopts_optstring(":hVi:", CLI_CASEOPTS_ONE, shorts, sizeof shorts);
+    while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
+        const struct seg_caseopt *co = cli_caseopt_of(c);
+        if (co != NULL) {
+            cli_caseargs_add(&o->ca, co, optarg);
+            continue;
+        }
         switch (c) {
-        case OPT_POSTURE: o->posture = optarg; break;
-        case OPT_RECLINE: o->recline_deg = cli_opt_double(optarg, "--recline", 90, 180); break;
-        case OPT_BODY: o->body = optarg; break;
-        case OPT_STATURE: o->stature_m = cli_opt_double(optarg, "--stature-m", 0.5, 2.5); break;
-        case OPT_MASS: o->mass_kg = cli_opt_double(optarg, "--mass-kg", 10, 300); break;
-        case OPT_WAIST: o->waist_m = cli_opt_double(optarg, "--waist-m", 0.3, 2.5); break;
-        case OPT_CHEST: o->chest_m = cli_opt_double(optarg, "--chest-m", 0.3, 2.5); break;
-        case OPT_TILT: o->tilt = cli_opt_double(optarg, "--tilt", 0, 1); break;
-        case OPT_FRICTION: o->friction = cli_opt_double(optarg, "--friction", 0, 2); break;
-        case OPT_SEAT: o->seat = optarg; break;
-        case OPT_MODEL:
-            if (strcmp(optarg, SEAT_MODEL_PAPER) != 0 &&
-                strcmp(optarg, SEAT_MODEL_SEAT) != 0)
-                cli_usage_error("--model: '%s' is not paper or seat", optarg);
-            o->model = optarg;
-            break;
         case OPT_SEAT_MAT: o->seat_mat = optarg; break;
         case OPT_BODY_MAT: o->body_mat = optarg; break;
         case OPT_SENSOR: o->sensor.path = optarg; break;
@@ -178,7 +150,11 @@ static void parse(int argc, char **argv, struct opts *o)
         case OPT_DUMP: o->dump = 1; break;
         case OPT_SIZE: parse_size(optarg, &o->cols, &o->rows); size_given = 1; break;
         case OPT_BENCH: o->bench = cli_opt_long(optarg, "--bench", 1, 1000000); break;
-        case 'h': fputs(usage, stdout); exit(cli_close_stdout());
+        case 'h':
+            fputs(usage_head, stdout);
+            cli_caseopts_help(stdout, CLI_CASEOPTS_ONE, 23);
+            fputs(usage_tail, stdout);
+            exit(cli_close_stdout());
         case 'V':
         case OPT_VERSION: exit(cli_version());
         default: cli_bad_option(c, argv);
@@ -205,16 +181,15 @@ static void parse(int argc, char **argv, struct opts *o)
     }
 }
 
-/* The model's datasets: anthropometry, postures, bodies, the seat and the
- * two materials.  Errors name the file. */
+/* The rest of the model's datasets (seg_model_load has read the
+ * anthropometry, postures and bodies): the seat and the two materials.
+ * Errors name the file. */
 static int load_model(const struct opts *o, struct seg_model *sm,
                       struct seat_surface *seat, struct ws_seat *whole,
                       struct tui_model *m, struct err *e)
 {
     char buf[4096];
     int rc;
-    if ((rc = seg_model_load(cli_datasets_dir(), sm, e)) != 0)
-        return rc;
     *seat = sm->seat;
     if (o->seat && (rc = fmt_seat_load(o->seat, cli_datasets_dir(), seat, e)) != 0)
         return rc;
@@ -247,39 +222,23 @@ static int load_model(const struct opts *o, struct seg_model *sm,
     return 0;
 }
 
-static void set_case(const struct opts *o, struct tui *t)
+/* The one case of the case options (as seat-segment builds its sweep);
+ * a bad value is a usage error.  o->seat becomes the case's seat unless it
+ * is the model's own. */
+static int build_case(struct opts *o, struct seg_model *sm,
+                      struct seat_case *c, struct err *e)
 {
-    struct seat_case *c = &t->c;
-    const struct seg_body *b = seg_body_find(t->model.seg, o->body);
-    if (!b)
-        cli_usage_error("--body: unknown body '%s'", o->body);
-    snprintf(c->id, sizeof c->id, "tui");
-    snprintf(c->posture, sizeof c->posture, "%s", o->posture);
-    snprintf(c->body, sizeof c->body, "%s", b->name);
-    snprintf(c->seat, sizeof c->seat, "%s",
-             o->seat ? o->seat : t->model.seat->name);
-    c->recline_deg = o->recline_deg;
-    c->stature_m = isnan(o->stature_m) ? b->stature_m : o->stature_m;
-    c->mass_kg = isnan(o->mass_kg) ? b->mass_kg : o->mass_kg;
-    c->waist_m = isnan(o->waist_m) ? b->waist_m : o->waist_m;
-    c->chest_m = isnan(o->chest_m) ? b->chest_m : o->chest_m;
-    c->sitting_height_m = c->hip_breadth_m = NAN; /* a survey body's */
-    c->buttock_popliteal_m = c->popliteal_height_m = NAN;
-    if (isnan(o->stature_m)) { /* measured lengths fit only its stature */
-        c->sitting_height_m = b->sitting_height_m;
-        c->hip_breadth_m = b->hip_breadth_m;
-        c->buttock_popliteal_m = b->buttock_popliteal_m;
-        c->popliteal_height_m = b->popliteal_height_m;
+    static struct seg_caseset set;
+    if (cli_caseargs_build(o->ca.argc, o->ca.argv, cli_datasets_dir(), sm, 1,
+                           &set, e) != 0) {
+        if (e->code == ERR_USAGE)
+            cli_usage_error("%s", e->msg);
+        return e->code;
     }
-    if (!isnan(o->stature_m) || !isnan(o->mass_kg) || !isnan(o->waist_m) ||
-        !isnan(o->chest_m))
-        snprintf(c->body, sizeof c->body, "custom");
-    c->tilt = o->tilt;
-    c->friction = o->friction;
-    snprintf(c->model, sizeof c->model, "%s",
-             o->model ? o->model : SEAT_MODEL_PAPER);
-    if (tui_case_select(t) != 0)
-        cli_usage_error("--posture: unknown posture '%s'", o->posture);
+    seg_caseset_get(&set, 0, c);
+    snprintf(c->id, sizeof c->id, "tui");
+    o->seat = strcmp(set.seats[0], sm->seat_name) != 0 ? set.seats[0] : NULL;
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -288,11 +247,7 @@ int main(int argc, char **argv)
     static struct seat_surface seat;
     static struct ws_seat whole;
     static struct tui t;
-    struct opts o = {
-        "normal", "paper", NULL, NULL, NULL, 135, 0.5, 0.3,
-        NAN, NAN, NAN, NAN, {NULL, NULL, NULL, NULL, 0, 0, 0, 0, 0}, NULL, NULL,
-        NAN, 0, 0, 100, 40,
-    };
+    static struct opts o;
     struct err e = ERR_INIT;
     char layout[4096];
     int rc;
@@ -300,6 +255,9 @@ int main(int argc, char **argv)
     setlocale(LC_ALL, "");
     setlocale(LC_NUMERIC, "C");
     cli_init(argv[0]);
+    o.scale_kPa = NAN;
+    o.cols = 100;
+    o.rows = 40;
     parse(argc, argv, &o);
 
     tui_init(&t);
@@ -308,9 +266,12 @@ int main(int argc, char **argv)
     if (o.roi && cmp_roi_parse(o.roi, &t.roi) != 0)
         cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 (m)", o.roi);
     t.pmax_kPa = o.scale_kPa;
-    if ((rc = load_model(&o, &sm, &seat, &whole, &t.model, &e)) != 0)
+    if ((rc = seg_model_load(cli_datasets_dir(), &sm, &e)) != 0 ||
+        (rc = build_case(&o, &sm, &t.c, &e)) != 0 ||
+        (rc = load_model(&o, &sm, &seat, &whole, &t.model, &e)) != 0)
         return cli_report(&e);
-    set_case(&o, &t);
+    if (tui_case_select(&t) != 0)
+        cli_usage_error("--posture: '%s' is unknown", t.c.posture);
     if (o.fit && (rc = tui_fit_load(&t.fit, o.fit, &e)) != 0)
         return cli_report(&e);
 

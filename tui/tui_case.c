@@ -5,14 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "seg_caseopt.h"
 #include "tui.h"
 
 /* The paper's lumbar band, section 3 (0.08-0.2 m of backrest height). */
 #define TUI_ROI_V0_M 0.08
 #define TUI_ROI_V1_M 0.2
-#define TUI_RECLINE_MIN_DEG 90.0
-#define TUI_RECLINE_MAX_DEG 180.0
-#define TUI_FRICTION_MAX 2.0 /* seat-segment's range for u */
 
 void tui_init(struct tui *t)
 {
@@ -50,14 +48,17 @@ void tui_status(struct tui *t, int is_error, const char *fmt, ...)
     t->status_is_error = is_error;
 }
 
-/* Key steps land on round values (0.05 steps stay 0.05 steps). */
-static double step(double x, double dx, double lo, double hi)
+/* Key steps land on round values (0.05 steps stay 0.05 steps) and stay
+ * in the range of case option `opt` (the table seat-segment's options
+ * are checked against, seg_caseopt.h). */
+static double step(double x, double dx, const char *opt)
 {
+    const struct seg_caseopt *o = seg_caseopt_find(opt);
     double y = round((x + dx) * 1e6) / 1e6;
-    if (y < lo)
-        y = lo;
-    if (y > hi)
-        y = hi;
+    if (y < o->lo)
+        y = o->lo;
+    if (y > o->hi)
+        y = o->hi;
     return y;
 }
 
@@ -158,12 +159,11 @@ int tui_case_act(struct tui *t, enum tui_action a)
                        : TUI_RECLINE_STEP_DEG;
         if (a == ACT_RECLINE_DOWN || a == ACT_RECLINE_DOWN10)
             d = -d;
-        double r = step(c->recline_deg, d, TUI_RECLINE_MIN_DEG,
-                        TUI_RECLINE_MAX_DEG);
+        const struct seg_caseopt *o = seg_caseopt_find("recline");
+        double r = step(c->recline_deg, d, o->name);
         if (r == c->recline_deg) {
             tui_status(t, 0, "recline at its limit, %.0f deg (the model "
-                       "takes %.0f to %.0f deg)", r, TUI_RECLINE_MIN_DEG,
-                       TUI_RECLINE_MAX_DEG);
+                       "takes %.0f to %.0f deg)", r, o->lo, o->hi);
             return 0;
         }
         c->recline_deg = r;
@@ -184,7 +184,7 @@ int tui_case_act(struct tui *t, enum tui_action a)
     case ACT_TILT_DOWN:
     case ACT_TILT_UP: {
         double v = step(c->tilt, a == ACT_TILT_UP ? TUI_TILT_STEP
-                                                  : -TUI_TILT_STEP, 0, 1);
+                                                  : -TUI_TILT_STEP, "tilt");
         if (v == c->tilt)
             return 0;
         c->tilt = v;
@@ -194,7 +194,7 @@ int tui_case_act(struct tui *t, enum tui_action a)
     case ACT_FRICTION_UP: {
         double v = step(c->friction, a == ACT_FRICTION_UP ? TUI_FRICTION_STEP
                                                           : -TUI_FRICTION_STEP,
-                        0, TUI_FRICTION_MAX);
+                        "friction");
         if (v == c->friction)
             return 0;
         c->friction = v;

@@ -7,44 +7,21 @@
 
 #include "ansur2.h"
 #include "seg_load.h"
+#include "case_opts.h"
 #include "cli.h"
 #include "stage_io.h"
 #include "segment_run.h"
 
-#define STR_(x) #x
-#define STR(x) STR_(x) /* SEG_RANGE_MAX as text in the help */
-
-static const char usage[] =
+static const char usage_head[] =
     "usage: seat-segment [CASE OPTIONS] [-o FILE] [--datasets DIR]\n"
     "       seat-segment -i FILE|- [-o FILE] [--datasets DIR]\n"
     "Place the nine body segments of each case in the seat frame: spine\n"
     "from the posture polynomial (eq 1-4), joint angles, backrest contacts,\n"
     "body radii.  Cases are the cartesian product of the lists below, or\n"
     "the `case` records read with -i (other records pass through).\n"
-    "\n"
-    "  -p, --posture LIST   normal, erected, slouched (default normal)\n"
-    "      --recline LIST   recline phi, deg, 90-180: 135, 100,170 or\n"
-    "                       START:STOP:STEP inclusive, STEP > 0, at most\n"
-    "                       " STR(SEG_RANGE_MAX) " values (default 135)\n"
-    "  -b, --body LIST      named bodies of datasets/bodies.csv (default\n"
-    "                       paper: 1.75 m, 85 kg, 32 in waist, 44 in chest)\n"    "                       or survey percentile bodies (ANSUR II):\n"
-    "                       female-p05, male-p50, male-p95, ansur2:SEX:pP\n"
-    "                       (SEX female|male, P 0-100, e.g. ansur2:male:p25)\n"
-    "      --population ansur2[:female|:male]\n"
-    "                       one case per survey subject instead of --body\n"
-    "                       (body column ansur2:SEX:ID)\n"
-    "      --sample N       only N subjects of the population, chosen at\n"
-    "                       random (GSL mt19937) ...\n"
-    "      --seed S         ... seeded with S (default 1): reproducible\n"
-    "      --stature-m M, --mass-kg KG, --waist-m M, --chest-m M\n"
-    "                       override one dimension of every body (\"custom\")\n"
-    "  -t, --tilt LIST      eq 32's a, share of the left side, 0-1 (0.5)\n"
-    "      --friction LIST  friction coefficient u of eq 11, 0-2 (0.3)\n"
-    "      --seat LIST      seat names (datasets/seats/NAME.csv) or files\n"
-    "                       (default economy)\n"
-    "      --model LIST     paper (the paper's backrest-only chain, the\n"
-    "                       default), seat (the whole seat: pan, backrest,\n"
-    "                       floor, contacts found from geometry) or both\n"
+    "\n";
+
+static const char usage_tail[] =
     "  -i, --input FILE     read `case` records instead ('-': stdin)\n"
     "  -o, --output FILE    write here (default standard output)\n"
     "      --datasets DIR   datasets folder (default $SEAT_DATASETS, ...)\n"
@@ -61,92 +38,73 @@ static const char usage[] =
     "Exit status: 0 ok, 64 usage, 65 bad data or a refused case (an\n"
     "`error` record), 66 no input, 70 internal, 73/74 output error.\n";
 
+static int help(void)
+{
+    fputs(usage_head, stdout);
+    cli_caseopts_help(stdout, CLI_CASEOPTS_SWEEP, 23);
+    fputs(usage_tail, stdout);
+    return cli_close_stdout();
+}
+
+/* The cases of the options (ca) into *set and its population into *pop;
+ * a bad value is a usage error. */
+static int build(const struct cli_caseargs *ca, const char *dir,
+                 struct seg_model *m, struct seg_caseset *set,
+                 struct fmt_ansur2 *pop, struct err *e)
+{
+    struct fmt_population_opts po;
+    if (cli_caseargs_population(ca->argc, ca->argv, &po, e) != 0 ||
+        cli_caseargs_build(ca->argc, ca->argv, dir, m, 0, set, e) != 0 ||
+        seg_population_apply(dir, &po, set, pop, e) != 0) {
+        if (e->code == ERR_USAGE)
+            cli_usage_error("%s", e->msg);
+        return e->code;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    static const struct option lo[] = {
-        {"posture", 1, NULL, 'p'},  {"recline", 1, NULL, 'r'},
-        {"body", 1, NULL, 'b'},     {"stature-m", 1, NULL, 1},
-        {"mass-kg", 1, NULL, 1},    {"waist-m", 1, NULL, 1},
-        {"chest-m", 1, NULL, 1},    {"tilt", 1, NULL, 't'},
-        {"friction", 1, NULL, 'f'}, {"seat", 1, NULL, 's'},
+    static const struct option own[] = {
         {"input", 1, NULL, 'i'},    {"output", 1, NULL, 'o'},
         {"datasets", 1, NULL, 2},   {"help", 0, NULL, 'h'},
-        {"version", 0, NULL, 'V'},  {"population", 1, NULL, 3},
-        {"sample", 1, NULL, 4},     {"seed", 1, NULL, 5},
-        {"model", 1, NULL, 1},      {NULL, 0, NULL, 0}};
-    const char *copt[2 * 64], *in = NULL, *out = NULL, *dir = NULL;
-    int nc = 0, c, li;
+        {"version", 0, NULL, 'V'},  {NULL, 0, NULL, 0}};
+    struct option lo[sizeof own / sizeof own[0] + 32];
+    char shorts[64];
+    const char *in = NULL, *out = NULL, *dir = NULL;
+    int c;
     static struct seg_model m;
     static struct seg_caseset set;
-    struct fmt_population_opts po = {NULL, 0, FMT_ANSUR2_SEED};
+    static struct cli_caseargs ca;
     struct fmt_ansur2 pop = {NULL, 0};
     struct err e = ERR_INIT;
 
     cli_init(argv[0]);
-    while ((c = getopt_long(argc, argv, ":p:b:t:i:o:hV", lo, &li)) != -1) {
-        if (c == 'h') {
-            fputs(usage, stdout);
-            return cli_close_stdout();
-        } else if (c == 'V') {
+    cli_caseopts_longopts(own, CLI_CASEOPTS_SWEEP, lo, sizeof lo / sizeof lo[0]);
+    cli_caseopts_optstring(":i:o:hV", CLI_CASEOPTS_SWEEP, shorts, sizeof shorts);
+    while ((c = getopt_long(argc, argv, shorts, lo, NULL)) != -1) {
+        const struct seg_caseopt *co = cli_caseopt_of(c);
+        if (co != NULL)
+            cli_caseargs_add(&ca, co, optarg);
+        else if (c == 'h')
+            return help();
+        else if (c == 'V')
             return cli_version();
-        } else if (c == 3) {
-            po.spec = optarg;
-        } else if (c == 4) {
-            po.sample_n = (size_t)cli_opt_long(optarg, "--sample", 1, 1000000);
-        } else if (c == 5) {
-            po.seed = (unsigned long)cli_opt_long(optarg, "--seed", 0,
-                                                  4294967295L);
-        } else if (c == 'i' || c == 'o' || c == 2) {
+        else if (c == 'i' || c == 'o' || c == 2)
             *(c == 'i' ? &in : c == 'o' ? &out : &dir) = optarg;
-        } else if (c == '?' || c == ':') {
+        else
             cli_bad_option(c, argv);
-        } else if (nc >= 2 * 64 - 1) {
-            cli_usage_error("too many case options (%s)", argv[optind - 1]);
-        } else {
-            int k = 0; /* the option's long name, also for short ones */
-            if (c != 1)
-                while (lo[k].val != c)
-                    k++;
-            copt[nc++] = lo[c == 1 ? li : k].name;
-            copt[nc++] = optarg;
-        }
     }
     cli_no_arguments(argc, argv);
-    if (in != NULL && (nc > 0 || po.spec || po.sample_n))
+    if (in != NULL && ca.argc > 0)
         cli_usage_error("case options and -i exclude each other");
-    for (int k = 0; po.spec && k < nc; k += 2)
-        if (fmt_population_excludes(copt[k]))
-            cli_usage_error("--%s and --population exclude each other",
-                            copt[k]);
-    if (seg_model_load(dir ? dir : cli_datasets_dir(), &m, &e) != 0)
+    if (dir == NULL)
+        dir = cli_datasets_dir();
+    if (seg_model_load(dir, &m, &e) != 0)
         return cli_report(&e);
-    if (in == NULL) {
-        if (seg_caseset_default(&set, &m, &e) != 0)
-            return cli_report(&e);
-        for (int k = 0; k < nc; k += 2) {
-            if (strcmp(copt[k], "body") == 0 &&
-                fmt_ansur2_bodies_add(dir ? dir : cli_datasets_dir(), &m,
-                                      copt[k + 1], &e) != 0) {
-                if (e.code == ERR_USAGE)
-                    cli_usage_error("%s", e.msg);
-                return cli_report(&e);
-            }
-            if (seg_caseset_parse(&set, &m, copt[k], copt[k + 1], &e) != 0)
-                cli_usage_error("%s", e.msg);
-        }
-        if (seg_population_apply(dir ? dir : cli_datasets_dir(), &po, &set,
-                                 &pop, &e) != 0) {
-            if (e.code == ERR_USAGE)
-                cli_usage_error("%s", e.msg);
-            return cli_report(&e);
-        }
-    }
-    struct segment_run r = {&m, dir ? dir : cli_datasets_dir(), cli_report_cb,
-                            NULL, 0, 0};
-    if (in == NULL && segment_seats_check(&r, &set, &e) != 0) {
-        e.code = ERR_USAGE;
-        cli_usage_error("--seat: %s", e.msg);
-    }
+    if (in == NULL && build(&ca, dir, &m, &set, &pop, &e) != 0)
+        return cli_report(&e);
+    struct segment_run r = {&m, dir, cli_report_cb, NULL, 0, 0};
     struct fmt_stage_io io;
     if (fmt_stage_open(&io, in, out, SEAT_VERSION, argc, argv, &e) != 0)
         return cli_report(&e);

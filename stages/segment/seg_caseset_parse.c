@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "numtext.h"
+#include "seg_caseopt.h"
 #include "segment.h"
 
 #define SEG_TOKEN_LEN 256
@@ -88,20 +89,13 @@ static int range(const char *opt, const char *s, double r[3], size_t *n,
     return 1;
 }
 
-/* "--OPT: X is outside [LO, HI]" with X as given or in enough digits. */
-static int outside(struct err *e, const char *opt, double v, double lo,
-                   double hi)
-{
-    char text[32];
-    return err_set(e, ERR_USAGE, "--%s: %s is outside [%g, %g]", opt,
-                   num_format(v, text, sizeof text), lo, hi);
-}
-
-/* A list of numbers in [lo, hi], each token a number or a range. */
-static int numbers(const char *opt, const char *value, double lo, double hi,
+/* A list of numbers, each token a number or a range, each value in the
+ * table's range of opt (seg_caseopt_check). */
+static int numbers(const char *opt, const char *value,
                    double out[SEG_MAX_LIST], size_t *n_out,
                    struct err *e)
 {
+    const struct seg_caseopt *o = seg_caseopt_find(opt);
     char tok[SEG_MAX_LIST][SEG_TOKEN_LEN];
     int nt = split(value, tok, SEG_MAX_LIST);
     size_t n = 0;
@@ -122,8 +116,8 @@ static int numbers(const char *opt, const char *value, double lo, double hi,
         }
         for (size_t k = 0; k < nr; k++) {
             double v = num_range_value(r[0], r[1], r[2], nr, k);
-            if (!(v >= lo && v <= hi))
-                return outside(e, opt, v, lo, hi);
+            if (seg_caseopt_check(o, v, e) != 0)
+                return e->code;
             if (n == SEG_MAX_LIST)
                 return err_set(e, ERR_USAGE, "--%s: more than %d values",
                                opt, SEG_MAX_LIST);
@@ -143,14 +137,12 @@ static int parse_recline(struct seg_caseset *s, const char *value,
         int isr = range("recline", value, r, &nr, e);
         if (isr < 0)
             return e->code;
-        if (isr == 1) {
-            if (!(r[0] >= SEG_RECLINE_MIN_DEG))
-                return outside(e, "recline", r[0], SEG_RECLINE_MIN_DEG,
-                               SEG_RECLINE_MAX_DEG);
-            double last = num_range_value(r[0], r[1], r[2], nr, nr - 1);
-            if (!(last <= SEG_RECLINE_MAX_DEG))
-                return outside(e, "recline", last, SEG_RECLINE_MIN_DEG,
-                               SEG_RECLINE_MAX_DEG);
+        if (isr == 1) { /* its first and last value in range: all are */
+            const struct seg_caseopt *o = seg_caseopt_find("recline");
+            if (seg_caseopt_check(o, r[0], e) != 0 ||
+                seg_caseopt_check(o, num_range_value(r[0], r[1], r[2], nr,
+                                                     nr - 1), e) != 0)
+                return e->code;
             s->recline_lo_deg = r[0];
             s->recline_hi_deg = r[1];
             s->recline_step_deg = r[2];
@@ -158,8 +150,7 @@ static int parse_recline(struct seg_caseset *s, const char *value,
             return 0;
         }
     }
-    return numbers("recline", value, SEG_RECLINE_MIN_DEG, SEG_RECLINE_MAX_DEG,
-                   s->reclines, &s->n_reclines, e);
+    return numbers("recline", value, s->reclines, &s->n_reclines, e);
 }
 
 static int parse_names(struct seg_caseset *s, const struct seg_model *m,
@@ -227,17 +218,11 @@ static int parse_models(struct seg_caseset *s, const char *value,
 static int parse_dimension(struct seg_caseset *s, const char *opt,
                            const char *value, struct err *e)
 {
-    double v, hi = SEG_GIRTH_MAX_M;
-    if (strcmp(opt, "stature-m") == 0)
-        hi = SEG_STATURE_MAX_M;
-    else if (strcmp(opt, "mass-kg") == 0)
-        hi = SEG_MASS_MAX_KG;
-    char text[32];
+    double v;
     if (number(value, &v) != 0)
         return bad_number(e, opt, value);
-    if (!(v > 0 && v <= hi))
-        return err_set(e, ERR_USAGE, "--%s: %s is outside (0, %g]", opt,
-                       num_format(v, text, sizeof text), hi);
+    if (seg_caseopt_check(seg_caseopt_find(opt), v, e) != 0)
+        return e->code;
     for (size_t i = 0; i < s->n_bodies; i++) {
         struct seg_body *b = &s->bodies[i];
         if (strcmp(opt, "stature-m") == 0) {
@@ -264,10 +249,9 @@ int seg_caseset_parse(struct seg_caseset *set, const struct seg_model *m,
     if (strcmp(opt, "recline") == 0)
         rc = parse_recline(&s, value, e);
     else if (strcmp(opt, "tilt") == 0)
-        rc = numbers(opt, value, 0, 1, s.tilts, &s.n_tilts, e);
+        rc = numbers(opt, value, s.tilts, &s.n_tilts, e);
     else if (strcmp(opt, "friction") == 0)
-        rc = numbers(opt, value, 0, SEG_FRICTION_MAX, s.frictions,
-                     &s.n_frictions, e);
+        rc = numbers(opt, value, s.frictions, &s.n_frictions, e);
     else if (strcmp(opt, "posture") == 0 || strcmp(opt, "body") == 0 ||
              strcmp(opt, "seat") == 0)
         rc = parse_names(&s, m, opt, value, e);
@@ -281,4 +265,20 @@ int seg_caseset_parse(struct seg_caseset *set, const struct seg_model *m,
     if (rc == 0)
         *set = s;
     return rc;
+}
+
+int seg_caseset_build(struct seg_caseset *set, const struct seg_model *m,
+                      int argc, const char *const argv[], struct err *e)
+{
+    int rc;
+    if ((rc = seg_caseset_default(set, m, e)) != 0)
+        return rc;
+    for (int i = 0; i + 1 < argc; i += 2) {
+        const struct seg_caseopt *o = seg_caseopt_find(argv[i]);
+        if (o != NULL && o->sweep_only)
+            continue; /* the population's: seg_population_apply */
+        if ((rc = seg_caseset_parse(set, m, argv[i], argv[i + 1], e)) != 0)
+            return rc;
+    }
+    return 0;
 }

@@ -117,10 +117,17 @@ int seg_caseset_default(struct seg_caseset *set, const struct seg_model *m,
  *   tilt, friction   lists or ranges like recline
  *   seat      "economy,economy-headrest" names or files (not checked here)
  *   model     "paper", "seat" or "paper,seat"
- * Values are range-checked as seg_case_check does.  Returns 0 or ERR_USAGE
- * with a message naming the option; set is untouched on error. */
+ * Values are range-checked by the case-option table (seg_caseopt.h,
+ * seg_caseopt_check).  Returns 0 or ERR_USAGE with a message naming the
+ * option; set is untouched on error. */
 int seg_caseset_parse(struct seg_caseset *set, const struct seg_model *m,
                       const char *option_name, const char *value,
                       struct err *e);
+
+/* The default case, then each (name, value) pair of argv[0 .. argc) in
+ * the order typed through seg_caseset_parse; the population options
+ * (--population, --sample, --seed: seg_population_apply) are skipped. */
+int seg_caseset_build(struct seg_caseset *set, const struct seg_model *m,
+                      int argc, const char *const argv[], struct err *e);
 
 #endif
