@@ -11,6 +11,7 @@
 
 #include "seg_load.h"
 #include "check.h"
+#include "seg_caseopt.h"
 #include "segment.h"
 #include "units.h"
 
@@ -323,6 +324,44 @@ static void segment_caseset_lists_and_ranges(void)
     CHECK(memcmp(&s, &before, sizeof s) == 0);
 }
 
+/* The case-option table (seg_caseopt.h): each name once, each short
+ * letter once; the paper's recline domain (section 2.1, 90-180 deg) and
+ * the tilt share (eq 32, 0-1) as its ranges; the ends accepted, the next
+ * double past them refused; the body measures hold ANSUR II's extremes
+ * (datasets/ansur2: 1.409-1.993 m, 35.8-144.2 kg) and refuse 5 kg. */
+static void segment_caseopt_table(void)
+{
+    struct err e = ERR_INIT;
+    for (size_t i = 0; i < seg_n_caseopts; i++) {
+        const struct seg_caseopt *o = &seg_caseopts[i];
+        CHECK(seg_caseopt_find(o->name) == o);
+        CHECK(o->kind == SEG_OPT_NAMES || o->lo < o->hi);
+        for (size_t j = 0; j < i; j++)
+            CHECK(o->letter == 0 || seg_caseopts[j].letter != o->letter);
+    }
+    CHECK(seg_caseopt_find("grid-mm") == NULL);
+    const struct seg_caseopt *r = seg_caseopt_find("recline");
+    CHECK(r->lo == 90 && r->hi == 180);
+    CHECK(seg_caseopt_check(r, 90, &e) == 0 && seg_caseopt_check(r, 180, &e) == 0);
+    CHECK(seg_caseopt_check(r, nextafter(180, 200), &e) == ERR_USAGE);
+    CHECK(strcmp(e.msg, "--recline: 180.00000000000003 is outside [90, 180]") == 0);
+    CHECK(seg_caseopt_check(r, nextafter(90, 0), &e) == ERR_USAGE);
+    const struct seg_caseopt *t = seg_caseopt_find("tilt");
+    CHECK(t->lo == 0 && t->hi == 1 && t->letter == 't');
+    const struct seg_caseopt *st = seg_caseopt_find("stature-m");
+    const struct seg_caseopt *ms = seg_caseopt_find("mass-kg");
+    CHECK(seg_caseopt_check(st, 1.409, &e) == 0 && seg_caseopt_check(st, 1.993, &e) == 0);
+    CHECK(seg_caseopt_check(ms, 35.8, &e) == 0 && seg_caseopt_check(ms, 144.2, &e) == 0);
+    CHECK(seg_caseopt_check(ms, 5, &e) == ERR_USAGE);
+    unsigned long v = 0;
+    const struct seg_caseopt *sd = seg_caseopt_find("seed");
+    CHECK(seg_caseopt_whole(sd, "4294967295", &v, &e) == 0 && v == 4294967295UL);
+    CHECK(seg_caseopt_whole(sd, "4294967296", &v, &e) == ERR_USAGE);
+    CHECK(seg_caseopt_whole(sd, "-1", &v, &e) == ERR_USAGE);
+    CHECK(seg_caseopt_whole(sd, "99999999999999999999999", &v, &e) == ERR_USAGE);
+    CHECK(seg_caseopt_whole(seg_caseopt_find("sample"), "0", &v, &e) == ERR_USAGE);
+}
+
 int main(void)
 {
     struct err e = ERR_INIT;
@@ -345,5 +384,6 @@ int main(void)
     RUN(segment_contact_at_joint_is_refused());
     RUN(segment_eq4_and_radius_closed_forms());
     RUN(segment_caseset_lists_and_ranges());
+    RUN(segment_caseopt_table());
     return check_done();
 }
