@@ -87,30 +87,40 @@ static int stream_to_archive(struct fmt_stage_io *io, struct err *e)
     return rc;
 }
 
+int fmt_stage_open_input(struct fmt_stage_io *io, const char *in_path,
+                         struct err *e)
+{
+    memset(io, 0, sizeof *io);
+    io->in_name = is_std(in_path) ? "<stdin>" : in_path;
+    int archive = fmt_input_is_hdf5(in_path);
+    if ((io->in = fmt_input_open(in_path, e)) == NULL)
+        return e ? (int)e->code : ERR_NOINPUT;
+    if (!archive && is_h5_name(in_path)) {
+        err_set(e, ERR_DATA, "named as an archive, but not an HDF5 file "
+                "(no HDF5 signature)");
+        err_at(e, in_path, 0);
+        goto fail;
+    }
+    if (archive) {
+        fclose(io->in);
+        if ((io->in = archive_to_stream(in_path, e)) == NULL)
+            goto fail;
+    }
+    if (fmt_reader_open(&io->rd, io->in, io->in_name, e) != 0)
+        goto fail;
+    return 0;
+fail:
+    fmt_stage_close(io, 0, NULL);
+    return e ? (int)e->code : ERR_IO;
+}
+
 int fmt_stage_open(struct fmt_stage_io *io, const char *in_path,
                    const char *out_path, const char *version, int argc,
                    char *const argv[], struct err *e)
 {
     memset(io, 0, sizeof *io);
-    if (in_path != NULL) {
-        io->in_name = is_std(in_path) ? "<stdin>" : in_path;
-        int archive = fmt_input_is_hdf5(in_path);
-        if ((io->in = fmt_input_open(in_path, e)) == NULL)
-            return e ? (int)e->code : ERR_NOINPUT;
-        if (!archive && is_h5_name(in_path)) {
-            err_set(e, ERR_DATA, "named as an archive, but not an HDF5 file "
-                    "(no HDF5 signature)");
-            err_at(e, in_path, 0);
-            goto fail;
-        }
-        if (archive) {
-            fclose(io->in);
-            if ((io->in = archive_to_stream(in_path, e)) == NULL)
-                goto fail;
-        }
-        if (fmt_reader_open(&io->rd, io->in, io->in_name, e) != 0)
-            goto fail;
-    }
+    if (in_path != NULL && fmt_stage_open_input(io, in_path, e) != 0)
+        return e ? (int)e->code : ERR_IO;
     size_t k = 0;
     for (int i = 0; i < argc && k + 1 < sizeof io->cmdline; i++)
         k += (size_t)snprintf(io->cmdline + k, sizeof io->cmdline - k,

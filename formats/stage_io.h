@@ -6,7 +6,8 @@
  * name.  An input that starts with the HDF5 signature, or an output named
  * *.h5 / *.hdf5, is an archive (archive.h): it is staged through an
  * unnamed temporary stream file, so the run itself only sees the stream and
- * memory stays flat.  Used by seat-segment and seat-forces. */
+ * memory stays flat.  Every stage program reads and writes through here
+ * (seat-segment, seat-forces, seat-contact, seat-map, seat-compare). */
 #ifndef SEAT_STAGE_IO_H
 #define SEAT_STAGE_IO_H
 
@@ -35,6 +36,12 @@ struct fmt_stage_io {
 int fmt_stage_open(struct fmt_stage_io *io, const char *in_path,
                    const char *out_path, const char *version, int argc,
                    char *const argv[], struct err *e);
+
+/* The input side only (a program whose output is not a stream: seat-map):
+ * in_path ("-" = stdin) as a stream or an archive, io->rd its reader.
+ * Close with fmt_stage_close(io, ok, e). */
+int fmt_stage_open_input(struct fmt_stage_io *io, const char *in_path,
+                         struct err *e);
 
 /* Flush and close; commit (rename) the output if ok, else discard it.
  * Returns 0 or ERR_IO / ERR_CANTCREAT (stdout is left for

@@ -10,7 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "atomic.h"
 #include "cli.h"
 #include "cli_place.h"
 #include "compare.h"
@@ -19,6 +18,7 @@
 #include "schema.h"
 #include "compare_place.h"
 #include "sensor.h"
+#include "stage_io.h"
 #include "stream.h"
 
 static const char usage[] =
@@ -275,10 +275,6 @@ static void parse(int argc, char **argv, struct opts *o)
     }
     if (o->n_sensor == 0)
         cli_usage_error("--sensor FILE is required");
-    if (o->in && strcmp(o->in, "-") != 0 && cli_is_hdf5(o->in))
-        cli_usage_error("%s is an archive: seat-convert it to a stream", o->in);
-    if (o->out && cli_is_h5_name(o->out))
-        cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
     cli_place_apply(&place, &o->pl); /* options win over the sidecar */
 }
 
@@ -626,54 +622,29 @@ static int compare_case(struct run *ru, const struct fmt_group *g,
 static int run(struct run *ru, int argc, char **argv, struct err *e)
 {
     const struct opts *o = ru->o;
-    const char *in_name = "<stdin>", *out_name = "<stdout>";
-    FILE *in = NULL, *out = stdout;
-    struct fmt_reader *rd = NULL;
+    struct fmt_stage_io io;
     struct fmt_group g;
+    int rc, got = 0;
+    if ((rc = fmt_stage_open(&io, o->in ? o->in : "-", o->out, SEAT_VERSION,
+                             argc, argv, e)) != 0)
+        return rc;
+    ru->wr = io.wr;
     fmt_group_init(&g);
-    int rc = 0;
-    if ((in = cli_open_in(o->in, &in_name, e)) == NULL)
-        return e->code;
-    struct fmt_atomic file = {"", "", NULL, 0};
-    if (o->out) {
-        if ((rc = fmt_atomic_open(&file, o->out, e)) != 0) {
-            out = NULL;
-            goto done;
-        }
-        out = file.f;
-        out_name = o->out;
-    }
-    if ((rc = fmt_reader_open(&rd, in, in_name, e)) != 0 ||
-        (rc = fmt_writer_open(&ru->wr, out, out_name, e)) != 0 ||
-        (rc = fmt_writer_provenance(ru->wr, SEAT_VERSION, argc, argv, e)) != 0)
-        goto done;
-    for (size_t s = 0; s < o->n_sensor; s++)
+    for (size_t s = 0; s < o->n_sensor && rc == 0; s++)
         if (sns_skipped(ru->fr[s].src) > 0) { /* nothing dropped silently */
             char msg[4400];
             snprintf(msg, sizeof msg, " seat-compare: skipped %ld line(s) at "
                      "the start of %s (incomplete)",
                      sns_skipped(ru->fr[s].src), sns_name(ru->fr[s].src));
-            if ((rc = fmt_writer_comment(ru->wr, msg, e)) != 0)
-                goto done;
+            rc = fmt_writer_comment(ru->wr, msg, e);
         }
-    int got;
-    while ((got = fmt_group_next(rd, ru->wr, &g, e)) == 1)
-        if ((rc = compare_case(ru, &g, e)) != 0)
-            goto done;
-    if (got < 0) {
+    while (rc == 0 && (got = fmt_group_next(io.rd, ru->wr, &g, e)) == 1)
+        rc = compare_case(ru, &g, e);
+    if (rc == 0 && got < 0)
         rc = e->code;
-        goto done;
-    }
-    rc = fmt_writer_flush(ru->wr, e);
-done:
     fmt_group_fini(&g);
-    fmt_writer_close(ru->wr);
-    fmt_reader_close(rd);
-    if (in != stdin)
-        fclose(in);
-    if (rc == 0 && out && out != stdout)
-        rc = fmt_atomic_commit(&file, e);
-    fmt_atomic_abort(&file);
+    if (fmt_stage_close(&io, rc == 0, rc == 0 ? e : NULL) != 0 && rc == 0)
+        rc = e->code;
     return rc;
 }
 

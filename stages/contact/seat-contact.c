@@ -108,10 +108,6 @@ int main(int argc, char **argv)
         }
     }
     cli_no_arguments(argc, argv);
-    if (in != NULL && strcmp(in, "-") != 0 && cli_is_hdf5(in))
-        cli_usage_error("%s is an archive: seat-convert it to a stream", in);
-    if (out != NULL && cli_is_h5_name(out))
-        cli_usage_error("-o %s: write the stream, then seat-convert", out);
     r.datasets_dir = dir ? dir : cli_datasets_dir();
     material(smat, r.datasets_dir, "materials/paper-cushion.csv",
              &r.p.seat_mat);

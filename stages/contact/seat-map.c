@@ -17,6 +17,7 @@
 #include "map_winkler.h"
 #include "schema.h"
 #include "segment.h"
+#include "stage_io.h"
 #include "ws_seat_data.h"
 
 #define MAP_MAX_EL 256   /* ellipse records one case may carry */
@@ -534,18 +535,14 @@ int main(int argc, char **argv)
                             {0, 0, 0, 0}};
     static struct panel_store ps;
     struct err e = ERR_INIT;
-    struct fmt_reader *rd = NULL;
+    struct fmt_stage_io io;
     struct fmt_archive *ar = NULL;
-    const char *name;
 
     cli_init(argv[0]);
     parse(argc, argv, &o);
-    if (o.in && strcmp(o.in, "-") != 0 && cli_is_hdf5(o.in))
-        cli_usage_error("%s is an archive: seat-convert it to a stream", o.in);
-    FILE *in = cli_open_in(o.in, &name, &e);
-    if (in == NULL)
+    if (fmt_stage_open_input(&io, o.in ? o.in : "-", &e) != 0)
         return cli_report(&e);
-    int rc = fmt_reader_open(&rd, in, name, &e);
+    int rc = 0;
     if (rc == 0 && o.out) {
         char cmd[2048];
         struct fmt_archive_info info = {
@@ -554,14 +551,12 @@ int main(int argc, char **argv)
         rc = fmt_archive_create(&ar, o.out, &info, &e);
     }
     if (rc == 0)
-        rc = run(&o, rd, ar, &ps, &e);
+        rc = run(&o, io.rd, ar, &ps, &e);
     if (ar && rc == 0)
         rc = fmt_archive_commit(ar, &e);
     else
         fmt_archive_abort(ar);
-    fmt_reader_close(rd);
-    if (in != stdin)
-        fclose(in);
+    fmt_stage_close(&io, 0, NULL);
     for (size_t i = 0; i < ps.n; i++)
         free(ps.cells[i]);
     if (rc != 0)
