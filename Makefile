@@ -45,6 +45,7 @@ endif
 
 SRC_DIRS = stages/common stages/cli stages/segment stages/forces \
            stages/contact stages/compare stages/material stages/wholeseat stages/chain \
+           stages/driver \
            formats \
            pipeline tui
 ALL_SRC  = $(foreach d,$(SRC_DIRS),$(wildcard $(d)/*.c))

@@ -6,9 +6,10 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_stage.h"
+#include "body.h"
 #include "contact_run.h"
 #include "material_data.h"
-#include "stage_io.h"
 #include "surface_cloud.h"
 
 static const char usage[] =
@@ -75,8 +76,8 @@ int main(int argc, char **argv)
         {"output", 1, NULL, 'o'},         {"help", 0, NULL, 'h'},
         {"version", 0, NULL, 'V'},        {NULL, 0, NULL, 0}};
     const char *in = NULL, *out = NULL, *dir = NULL, *points = NULL;
-    const char *smat = NULL, *bmat = NULL;
-    static struct contact_run r;
+    const char *smat = NULL, *bmat = NULL, *seat = NULL;
+    static struct contact_params p;
     static struct seat_surface fitted;
     struct err e = ERR_INIT;
     long degree = 4;
@@ -87,14 +88,14 @@ int main(int argc, char **argv)
         switch (c) {
         case 'm':
             if (strcmp(optarg, "clamp") == 0)
-                r.p.rule = CNT_MODULI_CLAMP;
+                p.cnt.rule = CNT_MODULI_CLAMP;
             else if (strcmp(optarg, "strict") == 0)
-                r.p.rule = CNT_MODULI_STRICT;
+                p.cnt.rule = CNT_MODULI_STRICT;
             else
                 cli_usage_error("--moduli: '%s' is not clamp or strict",
                                 optarg);
             break;
-        case 's': r.seat = optarg; break;
+        case 's': seat = optarg; break;
         case 'P': points = optarg; break;
         case 'D': degree = cli_opt_long(optarg, "--surface-degree", 0, SURF_MAX_DEG); break;
         case 'S': smat = optarg; break;
@@ -108,29 +109,21 @@ int main(int argc, char **argv)
         }
     }
     cli_no_arguments(argc, argv);
-    r.datasets_dir = dir ? dir : cli_datasets_dir();
-    material(smat, r.datasets_dir, "materials/paper-cushion.csv",
-             &r.p.seat_mat);
-    material(bmat, r.datasets_dir, "materials/paper-tissue.csv",
-             &r.p.body_mat);
-    if (cnt_params_check(&r.p, &e) != 0)
+    seat_cache_init(&p.seats, dir ? dir : cli_datasets_dir(),
+                    SEG_DEFAULT_SEAT);
+    p.seats.override = seat;
+    material(smat, p.seats.datasets_dir, "materials/paper-cushion.csv",
+             &p.cnt.seat_mat);
+    material(bmat, p.seats.datasets_dir, "materials/paper-tissue.csv",
+             &p.cnt.body_mat);
+    if (cnt_params_check(&p.cnt, &e) != 0)
         return cli_report(&e);
     if (points != NULL) {
         double rms;
         if (cnt_surface_load(points, (int)degree, &fitted, &rms, &e) != 0)
             return cli_report(&e);
-        r.fixed = &fitted;
+        p.seats.fixed = &fitted;
     }
-    r.report = cli_report_cb;
-    struct fmt_stage_io io;
-    if (fmt_stage_open(&io, in ? in : "-", out, SEAT_VERSION, argc, argv,
-                       &e) != 0)
-        return cli_report(&e);
-    int rc = contact_run_stream(&r, io.rd, io.wr, &e);
-    if (fmt_stage_close(&io, rc == 0, rc == 0 ? &e : NULL) != 0 && rc == 0)
-        rc = e.code;
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc != 0 ? rc : r.n_failed > 0 ? err_status(ERR_MODEL) : 0;
+    return cli_stage_run(&contact_stage, &p, in ? in : "-", out, argc, argv,
+                         NULL, NULL);
 }

@@ -5,8 +5,8 @@
 #include <stdio.h>
 
 #include "cli.h"
+#include "cli_stage.h"
 #include "forces_run.h"
-#include "stage_io.h"
 
 static const char usage[] =
     "usage: seat-forces [-i FILE] [-o FILE] [--gravity M_PER_S2]\n"
@@ -46,10 +46,9 @@ int main(int argc, char **argv)
         {"gravity", 1, NULL, 'g'}, {"help", 0, NULL, 'h'},
         {"seat", 1, NULL, 's'},    {"datasets", 1, NULL, 'd'},
         {"version", 0, NULL, 'V'}, {NULL, 0, NULL, 0}};
-    static struct forces_run r = {FRC_PARAMS_DEFAULT, cli_report_cb, NULL, 0,
-                                  0};
-    const char *in = "-", *out = NULL, *dir = NULL;
-    struct err e = ERR_INIT;
+    static struct forces_params p;
+    const char *in = "-", *out = NULL, *dir = NULL, *seat = NULL;
+    double gravity = -1;
     int c;
 
     cli_init(argv[0]);
@@ -58,10 +57,9 @@ int main(int argc, char **argv)
         case 'i': in = optarg; break;
         case 'o': out = optarg; break;
         case 'g':
-            r.params.gravity_m_per_s2 =
-                cli_opt_double(optarg, "--gravity", 1e-3, 1e3);
+            gravity = cli_opt_double(optarg, "--gravity", 1e-3, 1e3);
             break;
-        case 's': r.seat = optarg; break;
+        case 's': seat = optarg; break;
         case 'd': dir = optarg; break;
         case 'h': fputs(usage, stdout); return cli_close_stdout();
         case 'V': return cli_version();
@@ -70,15 +68,8 @@ int main(int argc, char **argv)
         }
     }
     cli_no_arguments(argc, argv);
-    r.datasets_dir = dir ? dir : cli_datasets_dir();
-    struct fmt_stage_io io;
-    if (fmt_stage_open(&io, in, out, SEAT_VERSION, argc, argv, &e) != 0)
-        return cli_report(&e);
-    int rc = forces_run_stream(&r, io.rd, io.wr, &e);
-    if (fmt_stage_close(&io, rc == 0, rc == 0 ? &e : NULL) != 0 && rc == 0)
-        rc = e.code;
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc != 0 ? rc : r.n_failed > 0 ? err_status(ERR_MODEL) : 0;
+    forces_params_init(&p, dir ? dir : cli_datasets_dir(), seat);
+    if (gravity > 0)
+        p.frc.gravity_m_per_s2 = gravity;
+    return cli_stage_run(&forces_stage, &p, in, out, argc, argv, NULL, NULL);
 }

@@ -8,7 +8,7 @@
 #include "ansur2.h"
 #include "seg_load.h"
 #include "cli.h"
-#include "stage_io.h"
+#include "cli_stage.h"
 #include "segment_run.h"
 
 #define STR_(x) #x
@@ -60,6 +60,14 @@ static const char usage[] =
     "radius_h_m, lateral_m, name).\n"
     "Exit status: 0 ok, 64 usage, 65 bad data or a refused case (an\n"
     "`error` record), 66 no input, 70 internal, 73/74 output error.\n";
+
+/* The cases of the option sweep (no -i), through the segment stage. */
+static int sweep(struct drv_run *r, struct fmt_reader *rd,
+                 struct fmt_writer *wr, void *set, struct err *e)
+{
+    (void)rd;
+    return segment_run_caseset(r, set, wr, e);
+}
 
 int main(int argc, char **argv)
 {
@@ -141,22 +149,14 @@ int main(int argc, char **argv)
             return cli_report(&e);
         }
     }
-    struct segment_run r = {&m, dir ? dir : cli_datasets_dir(), cli_report_cb,
-                            NULL, 0, 0};
-    if (in == NULL && segment_seats_check(&r, &set, &e) != 0) {
+    static struct segment_params sp;
+    segment_params_init(&sp, &m, dir ? dir : cli_datasets_dir());
+    if (in == NULL && segment_seats_check(&sp, &set, &e) != 0) {
         e.code = ERR_USAGE;
         cli_usage_error("--seat: %s", e.msg);
     }
-    struct fmt_stage_io io;
-    if (fmt_stage_open(&io, in, out, SEAT_VERSION, argc, argv, &e) != 0)
-        return cli_report(&e);
-    int rc = in ? segment_run_stream(&r, io.rd, io.wr, &e)
-                : segment_run_caseset(&r, &set, io.wr, &e);
-    if (fmt_stage_close(&io, rc == 0, rc == 0 ? &e : NULL) != 0 && rc == 0)
-        rc = e.code;
+    int rc = cli_stage_run(&segment_stage, &sp, in, out, argc, argv,
+                           in ? NULL : sweep, &set);
     fmt_ansur2_free(&pop);
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc != 0 ? rc : r.n_failed > 0 ? err_status(ERR_MODEL) : 0;
+    return rc;
 }

@@ -1,4 +1,5 @@
-/* test_stage_runs.c - segment_run and forces_run over in-memory streams
+/* test_stage_runs.c - the segment and forces stages, through the group
+ * driver, over in-memory streams
  * (fmemopen): the records a case produces, a refused case as an error
  * record that does not stop the run, records passed through in order. */
 #include <stdio.h>
@@ -44,16 +45,18 @@ static char *run_stage(int forces, const char *in, size_t *n_failed)
     CHECK(fi && fo);
     CHECK(fmt_reader_open(&rd, fi, "mem", &e) == 0);
     CHECK(fmt_writer_open(&wr, fo, "out", &e) == 0);
-    if (forces) {
-        struct forces_run r = {FRC_PARAMS_DEFAULT, count, NULL, 0, 0};
-        CHECK(forces_run_stream(&r, rd, wr, &e) == 0);
-        *n_failed = r.n_failed;
-    } else {
-        const char *d = getenv("SEAT_DATASETS");
-        struct segment_run r = {&M, d ? d : "datasets", count, NULL, 0, 0};
-        CHECK(segment_run_stream(&r, rd, wr, &e) == 0);
-        *n_failed = r.n_failed;
-    }
+    const char *d = getenv("SEAT_DATASETS");
+    static struct forces_params fp;
+    static struct segment_params sp;
+    struct drv_run r;
+    forces_params_init(&fp, d ? d : "datasets", NULL);
+    segment_params_init(&sp, &M, d ? d : "datasets");
+    CHECK(drv_run_open(&r, forces ? &forces_stage : &segment_stage,
+                       forces ? (void *)&fp : (void *)&sp, count, NULL,
+                       &e) == 0);
+    CHECK(drv_run_stream(&r, rd, wr, &e) == 0);
+    *n_failed = r.n_failed;
+    drv_run_fini(&r);
     CHECK(fmt_writer_flush(wr, &e) == 0);
     fmt_writer_close(wr);
     fmt_reader_close(rd);

@@ -29,4 +29,6 @@ set -e
 grep -q '^error,c000001,contact,.*strict' strict.csv
 [ "$(grep -c "^ellipse,c000002" strict.csv)" -eq 6 ]
 [ "$(grep -c '^ellipse,c000001' strict.csv)" -eq 0 ]
-[ "$(wc -l < err)" -eq 1 ] && grep -q 'case c000001' err
+# the refusal's one stderr form (every stage): FILE:LINE of its case record
+n=$(grep -n '^case,c000001,' in2.csv | cut -d: -f1)
+[ "$(wc -l < err)" -eq 1 ] && grep -q "^seat-contact: in2.csv:$n: .*strict" err

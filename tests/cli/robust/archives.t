@@ -39,9 +39,11 @@ seat-convert -i b.h5 | records /dev/stdin > b.rec
 same_file a.rec b.rec
 records c.csv > c.rec
 same_file c.rec a.rec
+# the values, not where HDF5 put the objects (the command lines differ)
+unref() { grep -v "^HDF5 \"" | sed "s/DATASET [0-9]*/DATASET/g"; }
 if command -v h5dump >/dev/null; then
-    h5dump -d /maps/pressure a.h5 | grep -v '^HDF5 "' > a.map
-    h5dump -d /maps/pressure b.h5 | grep -v '^HDF5 "' > b.map
+    h5dump -d /maps/pressure a.h5 | unref > a.map
+    h5dump -d /maps/pressure b.h5 | unref > b.map
     grep -q DATA a.map || { echo "FAIL: no /maps/pressure"; fails=$((fails + 1)); }
     same_file a.map b.map
 fi
