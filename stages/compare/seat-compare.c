@@ -12,13 +12,13 @@
 
 #include "cli.h"
 #include "cli_place.h"
+#include "cli_stage.h"
 #include "compare.h"
 #include "compare_series.h"
 #include "pl_compare_fig.h"
 #include "schema.h"
 #include "compare_place.h"
 #include "sensor.h"
-#include "stage_io.h"
 #include "stream.h"
 
 static const char usage[] =
@@ -400,33 +400,6 @@ static void frames_free(struct frames *fr)
     sns_close(fr->src);
 }
 
-/* The case's ellipses, decoded from its ellipse records. */
-static int ellipses_of(const struct fmt_group *g, const char *surface,
-                       struct seat_ellipse *el, size_t *n, size_t *n_all,
-                       struct err *e)
-{
-    *n = *n_all = 0;
-    for (size_t i = 0; i < g->n; i++) {
-        const struct fmt_record *r = g->recs[i];
-        if (r->is_comment || strcmp(r->kind, "ellipse") != 0)
-            continue;
-        if (*n == SEAT_MAX_ELLIPSES) {
-            err_set(e, ERR_DATA, "more than %d ellipse records in one case",
-                    SEAT_MAX_ELLIPSES);
-            err_at(e, g->source, r->line);
-            return ERR_DATA;
-        }
-        if (fmt_schema_read(r, &fmt_ellipse_schema, &el[*n], e) != 0) {
-            err_at(e, g->source, r->line);
-            return e->code;
-        }
-        (*n_all)++;
-        if (strcmp(cmp_surface_of(&el[*n]), surface) == 0)
-            (*n)++; /* a patch on another surface is not compared */
-    }
-    return 0;
-}
-
 static void show(const struct cmp_frame *f, const struct seat_ellipse *el,
                  size_t n, const struct cmp_roi *roi,
                  const struct cmp_metrics *m, const char *case_id,
@@ -455,7 +428,8 @@ struct run {
     struct pl_series_point *pt;
     size_t n_pt, cap_pt;
     struct fmt_writer *wr;
-    int failed;
+    const struct drv_case *in; /* the case being compared */
+    struct drv_out *out;
 };
 
 static int add_point(struct run *ru, const struct sns_metric_rec *r,
@@ -511,11 +485,10 @@ static int one(struct run *ru, const char *case_id,
                     &ce) != 0) {
         if (ce.code == ERR_NOMEM)
             return err_set(e, ERR_NOMEM, "out of memory");
-        char msg[700];
-        snprintf(msg, sizeof msg, "frame %ld pad %d: %s", frame, pad, ce.msg);
-        cli_warn("case %s: %s", case_id, msg);
-        ru->failed = 1;
-        return fmt_error_write(ru->wr, case_id, "compare", msg, e);
+        struct err fe = ERR_INIT;
+        err_set(&fe, ERR_MODEL, "frame %ld pad %d: %.400s", frame, pad,
+                ce.msg);
+        return drv_refuse(ru->out->run, ru->in, ru->wr, &fe, e);
     }
     struct sns_metric_rec r;
     cmp_metric_rec_fill(&m, f->calibrated, frame, pad, id->label, o->roi_text,
@@ -593,20 +566,23 @@ static int compare_recording(struct run *ru, struct frames *fr,
     return rc;
 }
 
-static int compare_case(struct run *ru, const struct fmt_group *g,
-                        struct err *e)
+/* The case against every recording: the driver's solve. */
+static int compare_solve(void *params, const struct drv_case *in,
+                         struct drv_out *out, struct err *e)
 {
+    struct run *ru = params;
     const struct opts *o = ru->o;
-    static struct seat_ellipse el[SEAT_MAX_ELLIPSES];
-    size_t n_el, n_all;
-    const char *id = fmt_record_str(g->recs[0], "id");
-    id = id ? id : "";
-    int rc = fmt_group_write(ru->wr, g, e);
-    if (rc)
-        return rc;
-    if ((rc = ellipses_of(g, o->surface, el, &n_el, &n_all, e)) != 0)
-        return rc; /* a malformed record is fatal, as in every stage */
-    if (n_all == 0 && fmt_group_find(g, "error"))
+    static struct seat_ellipse el[DRV_MAX_EL];
+    size_t n_el = 0, n_all = in->n_el;
+    const char *id = in->c.id;
+    int rc = 0;
+    ru->in = in;
+    ru->out = out;
+    ru->wr = out->wr;
+    for (size_t k = 0; k < n_all; k++)
+        if (strcmp(cmp_surface_of(&in->el[k]), o->surface) == 0)
+            el[n_el++] = in->el[k]; /* another surface's is not compared */
+    if (n_all == 0 && in->upstream_error)
         return 0; /* upstream failed this case: its error record went on */
     if (n_el == 0 && n_all > 0)
         cli_warn("warning: case %s has no contact patch on the %s (%zu on "
@@ -619,33 +595,39 @@ static int compare_case(struct run *ru, const struct fmt_group *g,
     return rc;
 }
 
-static int run(struct run *ru, int argc, char **argv, struct err *e)
+/* Only the case's id: the other case columns may be absent. */
+static int case_id(const struct fmt_record *rec, struct seat_case *c,
+                   struct err *e)
 {
-    const struct opts *o = ru->o;
-    struct fmt_stage_io io;
-    struct fmt_group g;
-    int rc, got = 0;
-    if ((rc = fmt_stage_open(&io, o->in ? o->in : "-", o->out, SEAT_VERSION,
-                             argc, argv, e)) != 0)
-        return rc;
-    ru->wr = io.wr;
-    fmt_group_init(&g);
-    for (size_t s = 0; s < o->n_sensor && rc == 0; s++)
+    const char *id = fmt_record_str(rec, "id");
+    (void)e;
+    memset(c, 0, sizeof *c);
+    snprintf(c->id, sizeof c->id, "%s", id ? id : "");
+    return 0;
+}
+
+/* reads ellipse, writes metric and summary records itself; every error
+ * it returns is fatal (a frame it cannot compare is refused in place). */
+static const struct drv_stage compare_stage = {
+    "compare", DRV_ELLIPSE, 0, 0, NULL, 1, 1, case_id, compare_solve};
+
+/* Between open and close: the recordings' skipped lines as comments,
+ * then the driver. */
+static int body(struct drv_run *r, struct fmt_reader *rd,
+                struct fmt_writer *wr, void *ctx, struct err *e)
+{
+    struct run *ru = ctx;
+    for (size_t s = 0; s < ru->o->n_sensor; s++)
         if (sns_skipped(ru->fr[s].src) > 0) { /* nothing dropped silently */
             char msg[4400];
             snprintf(msg, sizeof msg, " seat-compare: skipped %ld line(s) at "
                      "the start of %s (incomplete)",
                      sns_skipped(ru->fr[s].src), sns_name(ru->fr[s].src));
-            rc = fmt_writer_comment(ru->wr, msg, e);
+            int rc = fmt_writer_comment(wr, msg, e);
+            if (rc != 0)
+                return rc;
         }
-    while (rc == 0 && (got = fmt_group_next(io.rd, ru->wr, &g, e)) == 1)
-        rc = compare_case(ru, &g, e);
-    if (rc == 0 && got < 0)
-        rc = e->code;
-    fmt_group_fini(&g);
-    if (fmt_stage_close(&io, rc == 0, rc == 0 ? e : NULL) != 0 && rc == 0)
-        rc = e->code;
-    return rc;
+    return drv_run_stream(r, rd, wr, e);
 }
 
 /* Open one recording, place it and select its frames. */
@@ -724,16 +706,15 @@ int main(int argc, char **argv)
     int rc = 0;
     for (size_t s = 0; s < o.n_sensor && rc == 0; s++)
         rc = open_recording(&o, &ru.fr[s], o.sensor[s], &e);
+    int status = rc;
     if (rc == 0)
-        rc = run(&ru, argc, argv, &e);
+        status = cli_stage_run(&compare_stage, &ru, o.in ? o.in : "-", o.out,
+                               argc, argv, body, &ru);
     for (size_t s = 0; s < o.n_sensor; s++)
         frames_free(&ru.fr[s]);
     free(ru.pt);
     free(ru.fr);
     opts_free(&o);
     sns_layout_free(lay);
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc ? rc : ru.failed ? err_status(ERR_DATA) : 0;
+    return rc != 0 ? cli_report(&e) : status;
 }

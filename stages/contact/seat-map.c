@@ -11,6 +11,7 @@
 #include "archive.h"
 #include "body_data.h"
 #include "cli.h"
+#include "driver.h"
 #include "map.h"
 #include "map_bands.h"
 #include "map_out.h"
@@ -20,7 +21,6 @@
 #include "stage_io.h"
 #include "ws_seat_data.h"
 
-#define MAP_MAX_EL 256   /* ellipse records one case may carry */
 #define MAP_MAX_PANELS 8 /* maps one PNG figure can hold side by side */
 
 /* --surface: which maps */
@@ -250,47 +250,6 @@ static int grid_make(const struct opts *o, const char *case_seat,
     return map_grid_check(g, e);
 }
 
-/* The ellipses of a group, its segments (have_seg: every one read) and
- * whether it carries an upstream error. */
-static int ellipses(const struct fmt_group *gr, struct seat_ellipse *el,
-                    size_t *n, struct seat_segment seg[SEAT_N_SEG],
-                    int *have_seg, int *has_error, struct err *e)
-{
-    unsigned seen = 0;
-    *n = 0;
-    *have_seg = 0;
-    *has_error = 0;
-    for (size_t i = 1; i < gr->n; i++) {
-        const struct fmt_record *r = gr->recs[i];
-        if (r->is_comment)
-            continue;
-        if (strcmp(r->kind, "error") == 0)
-            *has_error = 1;
-        if (strcmp(r->kind, "segment") == 0) {
-            struct seat_segment s;
-            int rc = fmt_schema_read(r, &fmt_segment_schema, &s, e);
-            if (rc != 0)
-                return rc;
-            if (s.seg >= 1 && s.seg <= SEAT_N_SEG) {
-                seg[s.seg - 1] = s;
-                seen |= 1u << s.seg;
-            }
-            continue;
-        }
-        if (strcmp(r->kind, "ellipse") != 0)
-            continue;
-        if (*n == MAP_MAX_EL)
-            return err_set(e, ERR_DATA, "more than %d ellipses in one case",
-                           MAP_MAX_EL);
-        int rc = fmt_schema_read(r, &fmt_ellipse_schema, &el[*n], e);
-        if (rc != 0)
-            return rc;
-        (*n)++;
-    }
-    *have_seg = seen == ((1u << (SEAT_N_SEG + 1)) - 2u);
-    return 0;
-}
-
 /* 1 if ellipse x lies on surface bit s (an empty surface is the back's;
  * the floor's are on no map). */
 static int on_surface(const struct seat_ellipse *x, int s)
@@ -429,21 +388,27 @@ static int ascii_out(const struct opts *o, const char *title,
     return rc;
 }
 
-static int one_case(const struct opts *o, const struct fmt_group *gr,
+/* The run's state: the options, the grids (made from the first case),
+ * the archive (-o) and the PNG's panels. */
+struct map_run {
+    const struct opts *o;
+    struct grids gs;
+    struct fmt_archive *ar;
+    struct panel_store *ps;
+    int matched; /* --case found */
+};
+
+static int one_case(const struct opts *o, const struct drv_case *in,
                     struct grids *gs, struct fmt_archive *ar,
                     struct panel_store *ps, struct err *e)
 {
-    static struct seat_ellipse el[MAP_MAX_EL], on[MAP_MAX_EL];
-    static struct seat_segment seg[SEAT_N_SEG];
-    struct seat_case c;
-    size_t n;
-    int has_error, have_seg = 0, rc;
-    if ((rc = case_brief(gr->recs[0], &c, e)) != 0)
-        return rc;
-    if (o->only && strcmp(o->only, c.id) != 0)
-        return 0;
-    if ((rc = ellipses(gr, el, &n, seg, &have_seg, &has_error, e)) != 0)
-        return rc;
+    static struct seat_ellipse on[DRV_MAX_EL];
+    const struct seat_ellipse *el = in->el;
+    const struct seat_segment *seg = in->seg;
+    const struct seat_case c = in->c;
+    size_t n = in->n_el;
+    int has_error = in->upstream_error;
+    int have_seg = (in->have & DRV_SEGMENT) != 0, rc;
     /* the back's map is due for an archive's /maps/pressure too */
     int want = o->surface | (ar ? SURF_BACK : 0);
     if ((rc = grids_make(o, &c, want, el, n, gs, e)) != 0)
@@ -491,30 +456,37 @@ static int one_case(const struct opts *o, const struct fmt_group *gr,
     return rc;
 }
 
-static int run(const struct opts *o, struct fmt_reader *rd,
-               struct fmt_archive *ar, struct panel_store *ps, struct err *e)
+/* The driver's solve: every record into the archive, then the maps of
+ * the case (--case: that one only). */
+static int map_solve(void *params, const struct drv_case *in,
+                     struct drv_out *out, struct err *ce)
 {
-    struct fmt_group gr;
-    static struct grids gs;
-    int got, rc = 0, matched = 0;
-    fmt_group_init(&gr);
-    while ((got = fmt_group_next(rd, NULL, &gr, e)) == 1) {
-        const char *id = fmt_record_str(gr.recs[0], "id");
-        if (o->only && id && strcmp(id, o->only) == 0)
-            matched = 1;
-        for (size_t i = 0; ar && i < gr.n && rc == 0; i++)
-            rc = fmt_archive_put_record(ar, gr.recs[i], e);
-        if (rc == 0)
-            rc = one_case(o, &gr, &gs, ar, ps, e);
-        if (rc != 0) {
-            err_at(e, fmt_reader_name(rd), gr.recs[0]->line);
-            break;
-        }
-    }
-    if (got < 0)
-        rc = e->code;
-    fmt_group_fini(&gr);
-    if (rc == 0 && o->only && !matched) {
+    struct map_run *m = params;
+    (void)out;
+    for (size_t i = 0; m->ar && i < in->g->n; i++)
+        if (fmt_archive_put_record(m->ar, in->g->recs[i], ce) != 0)
+            return ce->code;
+    if (m->o->only && strcmp(m->o->only, in->c.id) != 0)
+        return 0;
+    m->matched = 1;
+    return one_case(m->o, in, &m->gs, m->ar, m->ps, ce);
+}
+
+/* reads segment and ellipse, writes maps (no stream); every error fatal. */
+static const struct drv_stage map_stage = {
+    "map", DRV_SEGMENT | DRV_ELLIPSE, 0, 0, NULL, 0, 1, case_brief,
+    map_solve};
+
+static int run(struct map_run *m, struct fmt_reader *rd, struct err *e)
+{
+    const struct opts *o = m->o;
+    struct panel_store *ps = m->ps;
+    struct drv_run r;
+    int rc = drv_run_open(&r, &map_stage, m, NULL, NULL, e);
+    if (rc == 0)
+        rc = drv_run_stream(&r, rd, NULL, e);
+    drv_run_fini(&r);
+    if (rc == 0 && o->only && !m->matched) {
         err_set(e, ERR_DATA, "no case '%.200s' in the stream (--case)",
                 o->only);
         err_at(e, fmt_reader_name(rd), 0);
@@ -543,15 +515,19 @@ int main(int argc, char **argv)
     if (fmt_stage_open_input(&io, o.in ? o.in : "-", &e) != 0)
         return cli_report(&e);
     int rc = 0;
-    if (rc == 0 && o.out) {
+    if (o.out) {
         char cmd[2048];
         struct fmt_archive_info info = {
             "seat-map", SEAT_VERSION,
             cli_command_line(argc, argv, cmd, sizeof cmd), 0, NULL};
         rc = fmt_archive_create(&ar, o.out, &info, &e);
     }
+    static struct map_run mr;
+    mr.o = &o;
+    mr.ps = &ps;
+    mr.ar = ar;
     if (rc == 0)
-        rc = run(&o, io.rd, ar, &ps, &e);
+        rc = run(&mr, io.rd, &e);
     if (ar && rc == 0)
         rc = fmt_archive_commit(ar, &e);
     else
