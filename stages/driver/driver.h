@@ -7,7 +7,8 @@
  *  - reads the stream a case at a time (fmt_group_next): records before
  *    the first case, and every record of a case, pass through in order
  *    (unless the stage writes no stream: pass = 0);
- *  - decodes the kinds the stage reads (driver_in.c), with ONE rule for a
+ *  - decodes the kinds the stage reads, and checks the keyed kinds
+ *    (segment, force) in every stage (driver_in.c), with ONE rule for a
  *    case's records: a `segment` or `force` record whose seg is outside
  *    1-9 or repeated, a case with some but not all nine, a record that
  *    does not parse, more than DRV_MAX_EL ellipses: a fatal data error
@@ -41,6 +42,7 @@
 #define DRV_FORCE 2u
 #define DRV_ELLIPSE 4u
 #define DRV_BALANCE 8u
+#define DRV_KEYED (DRV_SEGMENT | DRV_FORCE) /* checked by every stage */
 
 /* One case's inputs, decoded. */
 struct drv_case {

@@ -1,7 +1,8 @@
 /* driver_in.c - a case's records decoded for its stage, with the one rule
  * for keyed records (driver.h): a `segment` or `force` record per seg 1-9,
  * none repeated, all nine or none; anything else is a fatal data error at
- * the record's FILE:LINE. */
+ * the record's FILE:LINE.  Every stage checks the keyed kinds, read or
+ * not, so a stream is refused the same way by every program. */
 #include "driver.h"
 
 #include <math.h>
@@ -126,7 +127,7 @@ int drv_case_read(const struct drv_stage *st, const struct fmt_group *g,
         if (strcmp(rec->kind, "error") == 0)
             in->upstream_error = 1;
         unsigned k = kind_of(rec->kind);
-        if (!(k & st->reads))
+        if (!(k & (st->reads | DRV_KEYED)))
             continue;
         in->have |= k;
         if (k == DRV_SEGMENT || k == DRV_FORCE)
