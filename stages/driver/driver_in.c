@@ -53,7 +53,8 @@ static int keyed(const struct fmt_group *g, const struct fmt_record *rec,
         return fail_at(g, rec->line, e);
     int k = is_seg ? s.seg : f.seg;
     if (k < 1 || k > SEAT_N_SEG) {
-        err_set(e, ERR_DATA, "column 'seg': %d is outside [1, %d]", k, SEAT_N_SEG);
+        err_set(e, ERR_DATA, "column 'seg': %d is outside [1, %d]", k,
+                SEAT_N_SEG);
         return fail_at(g, rec->line, e);
     }
     if (*seen & (1u << k)) {
