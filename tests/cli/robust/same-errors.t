@@ -3,7 +3,8 @@
 # one stderr line of the form "PROG: FILE[:LINE]: [field: ]message" that
 # is identical once the program's name is replaced, the same exit status,
 # and no output file.  The expected FILE:LINE is found independently
-# (grep -n on the bad file); the expected statuses are sysexits (66 no
+# (grep -n on the bad file; in an archive, on its stream, seat-convert
+# -i); the expected statuses are sysexits (66 no
 # input, 65 bad data).
 . "$CASE_DIR/lib.inc"
 seat-segment --recline 120,150 | seat-forces | seat-contact > c.csv &&
@@ -25,6 +26,8 @@ grep -v '^segment,c000001,4,' c.csv > inc.csv
 head -c $(($(wc -c < c.csv) - 40)) c.csv > trunc.csv
 head -c 3000 /dev/zero | tr '\0' x > bad.h5
 head -c 2000 c.h5 > cut.h5
+seat-convert -i rep.csv -o rep.h5 || exit 1 # seat-convert keeps it as it is
+h5rep=$(seat-convert -i rep.h5 | grep -n '^segment,c000001,4,' | sed -n 2p | cut -d: -f1)
 seg4=$(grep -n '^segment,c000001,4,' c.csv | head -n 1 | cut -d: -f1)
 case1=$(grep -n '^case,c000001,' c.csv | cut -d: -f1)
 last=$(wc -l < trunc.csv); last=$((last + 1)) # the unfinished last line
@@ -34,6 +37,7 @@ trunc.csv|65|trunc.csv:$last: record of kind 'balance' has [0-9]+ fields, its he
 nan.csv|65|nan.csv:$seg4: column 'mass_kg': 'abc' is not a number
 rep.csv|65|rep.csv:$((seg4 + 1)): column 'seg': a second segment record for seg 4
 inc.csv|65|inc.csv:$case1: case has 8 of the 9 segment records
+rep.h5|65|rep.h5:$h5rep: column 'seg': a second segment record for seg 4
 bad.h5|65|bad.h5: named as an archive, but not an HDF5 file \\(no HDF5 signature\\)
 cut.h5|65|cut.h5: not an HDF5 file, or a truncated one"
 
