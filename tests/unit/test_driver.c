@@ -64,28 +64,55 @@ static void add_case(char *buf, size_t cap, const char *id, int n, int rep)
                  "segment,%s,%d,5,0.1,0,0,0,0.1,0.05,30,0,\n", id, rep);
 }
 
-/* Run the stub on text; the output in *out (caller frees). */
-static int run(const char *text, char **out, struct drv_run *r, int *n_solved,
-               struct err *e)
+/* One run of the stub: its input, output and counts. */
+struct trial {
+    char in[8192];
+    char *out;
+    struct drv_run r;
+    struct err e;
+    int n_solved;
+};
+
+/* An empty trial whose input starts with the case header, and the
+ * segment header if seg_hdr. */
+static struct trial *trial_new(int seg_hdr)
+{
+    static struct trial t;
+    memset(&t, 0, sizeof t);
+    err_clear(&t.e);
+    strcat(t.in, CASE_HDR);
+    if (seg_hdr)
+        strcat(t.in, SEG_HDR);
+    return &t;
+}
+
+/* Run the stub on t->in; the output in t->out (trial_free frees it). */
+static int trial_run(struct trial *t)
 {
     size_t n = 0;
-    FILE *fi = fmemopen((void *)text, strlen(text), "r");
-    FILE *fo = open_memstream(out, &n);
+    FILE *fi = fmemopen(t->in, strlen(t->in), "r");
+    FILE *fo = open_memstream(&t->out, &n);
     struct fmt_reader *rd = NULL;
     struct fmt_writer *wr = NULL;
-    int rc = drv_run_open(r, &stub, n_solved, report, NULL, e);
+    int rc = drv_run_open(&t->r, &stub, &t->n_solved, report, NULL, &t->e);
     CHECK(rc == 0 && fi && fo);
-    CHECK(fmt_reader_open(&rd, fi, "mem.csv", e) == 0);
-    CHECK(fmt_writer_open(&wr, fo, "out", e) == 0);
+    CHECK(fmt_reader_open(&rd, fi, "mem.csv", &t->e) == 0);
+    CHECK(fmt_writer_open(&wr, fo, "out", &t->e) == 0);
     n_reports = 0;
-    rc = drv_run_stream(r, rd, wr, e);
+    rc = drv_run_stream(&t->r, rd, wr, &t->e);
     fmt_writer_flush(wr, NULL);
     fmt_writer_close(wr);
     fmt_reader_close(rd);
-    drv_run_fini(r);
+    drv_run_fini(&t->r);
     fclose(fi);
     fclose(fo);
     return rc;
+}
+
+static void trial_free(struct trial *t)
+{
+    free(t->out);
+    t->out = NULL;
 }
 
 static size_t count_lines(const char *text, const char *prefix)
@@ -103,18 +130,14 @@ static size_t count_lines(const char *text, const char *prefix)
  * case record's FILE:LINE, the run goes on, drv_status 65. */
 static void refusal_has_one_form(void)
 {
-    char in[8192] = "", *out = NULL;
-    struct drv_run r;
-    struct err e = ERR_INIT;
-    int n_solved = 0;
-    strcat(in, CASE_HDR);
-    strcat(in, SEG_HDR);
-    add_case(in, sizeof in, "a", 9, 0); /* lines 3-12 */
-    add_case(in, sizeof in, "r1", 9, 0); /* case at line 13 */
-    add_case(in, sizeof in, "b", 9, 0);
-    CHECK(run(in, &out, &r, &n_solved, &e) == 0);
-    CHECK(n_solved == 3 && r.n_cases == 3 && r.n_failed == 1);
-    CHECK(drv_status(&r) == 65);
+    struct trial *t = trial_new(1);
+    add_case(t->in, sizeof t->in, "a", 9, 0); /* lines 3-12 */
+    add_case(t->in, sizeof t->in, "r1", 9, 0); /* case at line 13 */
+    add_case(t->in, sizeof t->in, "b", 9, 0);
+    CHECK(trial_run(t) == 0);
+    const char *out = t->out;
+    CHECK(t->n_solved == 3 && t->r.n_cases == 3 && t->r.n_failed == 1);
+    CHECK(drv_status(&t->r) == 65);
     CHECK(n_reports == 1 && last_report.line == 13);
     CHECK(strcmp(last_report.file, "mem.csv") == 0);
     CHECK(strcmp(last_report.msg, "stub refuses r1") == 0);
@@ -125,7 +148,7 @@ static void refusal_has_one_form(void)
     const char *err_at_ = strstr(out, "error,r1");
     const char *seg9 = strstr(out, "segment,r1,9,");
     CHECK(err_at_ && seg9 && seg9 < err_at_ && strstr(err_at_, "case,b,"));
-    free(out);
+    trial_free(t);
 }
 
 /* A repeated segment, a case with 8 of 9, a seg outside 1-9: fatal at the
@@ -138,19 +161,14 @@ static void keyed_records_one_rule(void)
         {9, 10, 13, "column 'seg': 10 is outside [1, 9]"},
     };
     for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
-        char in[8192] = "", *out = NULL;
-        struct drv_run r;
-        struct err e = ERR_INIT;
-        int n_solved = 0;
-        strcat(in, CASE_HDR);
-        strcat(in, SEG_HDR);
-        add_case(in, sizeof in, "a", t[i].n, t[i].rep);
-        CHECK(run(in, &out, &r, &n_solved, &e) == ERR_DATA);
-        CHECK(n_solved == 0 && e.line == t[i].line);
-        CHECK(strcmp(e.file, "mem.csv") == 0);
-        CHECK(strcmp(e.msg, t[i].msg) == 0);
-        CHECK(count_lines(out, "case,a,") == 0);
-        free(out);
+        struct trial *x = trial_new(1);
+        add_case(x->in, sizeof x->in, "a", t[i].n, t[i].rep);
+        CHECK(trial_run(x) == ERR_DATA);
+        CHECK(x->n_solved == 0 && x->e.line == t[i].line);
+        CHECK(strcmp(x->e.file, "mem.csv") == 0);
+        CHECK(strcmp(x->e.msg, t[i].msg) == 0);
+        CHECK(count_lines(x->out, "case,a,") == 0);
+        trial_free(x);
     }
 }
 
@@ -158,38 +176,29 @@ static void keyed_records_one_rule(void)
  * error record: passed through, not solved, not reported. */
 static void missing_and_upstream(void)
 {
-    char in[8192] = "", *out = NULL;
-    struct drv_run r;
-    struct err e = ERR_INIT;
-    int n_solved = 0;
-    strcat(in, CASE_HDR);
-    add_case(in, sizeof in, "a", 0, 0);
-    strcat(in, "case,u,normal,135,1.75,85,0.5,0.3,economy\n"
-               "#error,case,stage,message\nerror,u,segment,upstream\n");
-    CHECK(run(in, &out, &r, &n_solved, &e) == 0);
-    CHECK(n_solved == 0 && r.n_failed == 1 && n_reports == 1);
+    struct trial *t = trial_new(0);
+    add_case(t->in, sizeof t->in, "a", 0, 0);
+    strcat(t->in, "case,u,normal,135,1.75,85,0.5,0.3,economy\n"
+                  "#error,case,stage,message\nerror,u,segment,upstream\n");
+    CHECK(trial_run(t) == 0);
+    CHECK(t->n_solved == 0 && t->r.n_failed == 1 && n_reports == 1);
     CHECK(strcmp(last_report.msg,
                  "no segment records (run seat-segment first)") == 0);
-    CHECK(count_lines(out, "error,") == 2); /* a's new one, u's own */
-    CHECK(count_lines(out, "error,u,segment,upstream") == 1);
-    free(out);
+    CHECK(count_lines(t->out, "error,") == 2); /* a's new one, u's own */
+    CHECK(count_lines(t->out, "error,u,segment,upstream") == 1);
+    trial_free(t);
 }
 
 /* ERR_NOMEM from solve stops the run with the case's FILE:LINE. */
 static void fatal_stops(void)
 {
-    char in[8192] = "", *out = NULL;
-    struct drv_run r;
-    struct err e = ERR_INIT;
-    int n_solved = 0;
-    strcat(in, CASE_HDR);
-    strcat(in, SEG_HDR);
-    add_case(in, sizeof in, "f", 9, 0);
-    add_case(in, sizeof in, "b", 9, 0);
-    CHECK(run(in, &out, &r, &n_solved, &e) == ERR_NOMEM);
-    CHECK(n_solved == 1 && e.line == 3 && n_reports == 0);
-    CHECK(count_lines(out, "case,b,") == 0);
-    free(out);
+    struct trial *t = trial_new(1);
+    add_case(t->in, sizeof t->in, "f", 9, 0);
+    add_case(t->in, sizeof t->in, "b", 9, 0);
+    CHECK(trial_run(t) == ERR_NOMEM);
+    CHECK(t->n_solved == 1 && t->e.line == 3 && n_reports == 0);
+    CHECK(count_lines(t->out, "case,b,") == 0);
+    trial_free(t);
 }
 
 /* The seat cache: home without loading, fixed for every name, the
