@@ -94,8 +94,7 @@ int cli_caseargs_build(int argc, const char *const argv[], const char *datasets,
     if (one_case && seg_caseset_count(set) > 1 &&
         (rc = one_case_check(argc, argv, m, e)) != 0)
         return rc;
-    struct segment_run r = {m, datasets, NULL, NULL, 0, 0};
-    if (segment_seats_check(&r, set, e) != 0) {
+    if (segment_seats_check(m, datasets, set, e) != 0) {
         char msg[sizeof e->msg];
         snprintf(msg, sizeof msg, "%s", e->msg);
         return err_set(e, ERR_USAGE, "--seat: %s", msg);

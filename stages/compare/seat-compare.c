@@ -10,9 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "atomic.h"
 #include "cli.h"
 #include "cli_place.h"
+#include "cli_stage.h"
 #include "compare.h"
 #include "compare_series.h"
 #include "pl_compare_fig.h"
@@ -81,8 +81,10 @@ static const char usage[] =
     "Reader options as in seat-frames: --format F, --layout FILE, --pitch\n"
     "DU[:DV], --units U, --skip N, --label-field N, --tare first|min|VALUE,\n"
     "--allow-negative.\n"
-    "  -i, --input FILE     read the stream there (default: INPUT or stdin)\n"
-    "  -o, --output FILE    write there (default: standard output)\n"
+    "  -i, --input FILE     read the stream or archive there (default: INPUT\n"
+    "                       or stdin)\n"
+    "  -o, --output FILE    write there, an archive if named *.h5 (default:\n"
+    "                       standard output)\n"
     "  -h, --help, -V, --version\n"
     "\n"
     "Output: metric records with case,frame,pad,label,roi,cells,shift_u_m,\n"
@@ -275,10 +277,6 @@ static void parse(int argc, char **argv, struct opts *o)
     }
     if (o->n_sensor == 0)
         cli_usage_error("--sensor FILE is required");
-    if (o->in && strcmp(o->in, "-") != 0 && cli_is_hdf5(o->in))
-        cli_usage_error("%s is an archive: seat-convert it to a stream", o->in);
-    if (o->out && cli_is_h5_name(o->out))
-        cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
     cli_place_apply(&place, &o->pl); /* options win over the sidecar */
 }
 
@@ -404,33 +402,6 @@ static void frames_free(struct frames *fr)
     sns_close(fr->src);
 }
 
-/* The case's ellipses, decoded from its ellipse records. */
-static int ellipses_of(const struct fmt_group *g, const char *surface,
-                       struct seat_ellipse *el, size_t *n, size_t *n_all,
-                       struct err *e)
-{
-    *n = *n_all = 0;
-    for (size_t i = 0; i < g->n; i++) {
-        const struct fmt_record *r = g->recs[i];
-        if (r->is_comment || strcmp(r->kind, "ellipse") != 0)
-            continue;
-        if (*n == SEAT_MAX_ELLIPSES) {
-            err_set(e, ERR_DATA, "more than %d ellipse records in one case",
-                    SEAT_MAX_ELLIPSES);
-            err_at(e, g->source, r->line);
-            return ERR_DATA;
-        }
-        if (fmt_schema_read(r, &fmt_ellipse_schema, &el[*n], e) != 0) {
-            err_at(e, g->source, r->line);
-            return e->code;
-        }
-        (*n_all)++;
-        if (strcmp(cmp_surface_of(&el[*n]), surface) == 0)
-            (*n)++; /* a patch on another surface is not compared */
-    }
-    return 0;
-}
-
 static void show(const struct cmp_frame *f, const struct seat_ellipse *el,
                  size_t n, const struct cmp_roi *roi,
                  const struct cmp_metrics *m, const char *case_id,
@@ -459,7 +430,8 @@ struct run {
     struct pl_series_point *pt;
     size_t n_pt, cap_pt;
     struct fmt_writer *wr;
-    int failed;
+    const struct drv_case *in; /* the case being compared */
+    struct drv_out *out;
 };
 
 static int add_point(struct run *ru, const struct sns_metric_rec *r,
@@ -515,11 +487,10 @@ static int one(struct run *ru, const char *case_id,
                     &ce) != 0) {
         if (ce.code == ERR_NOMEM)
             return err_set(e, ERR_NOMEM, "out of memory");
-        char msg[700];
-        snprintf(msg, sizeof msg, "frame %ld pad %d: %s", frame, pad, ce.msg);
-        cli_warn("case %s: %s", case_id, msg);
-        ru->failed = 1;
-        return fmt_error_write(ru->wr, case_id, "compare", msg, e);
+        struct err fe = ERR_INIT;
+        err_set(&fe, ERR_MODEL, "frame %ld pad %d: %.400s", frame, pad,
+                ce.msg);
+        return drv_refuse(ru->out->run, ru->in, ru->wr, &fe, e);
     }
     struct sns_metric_rec r;
     cmp_metric_rec_fill(&m, f->calibrated, frame, pad, id->label, o->roi_text,
@@ -597,20 +568,23 @@ static int compare_recording(struct run *ru, struct frames *fr,
     return rc;
 }
 
-static int compare_case(struct run *ru, const struct fmt_group *g,
-                        struct err *e)
+/* The case against every recording: the driver's solve. */
+static int compare_solve(void *params, const struct drv_case *in,
+                         struct drv_out *out, struct err *e)
 {
+    struct run *ru = params;
     const struct opts *o = ru->o;
-    static struct seat_ellipse el[SEAT_MAX_ELLIPSES];
-    size_t n_el, n_all;
-    const char *id = fmt_record_str(g->recs[0], "id");
-    id = id ? id : "";
-    int rc = fmt_group_write(ru->wr, g, e);
-    if (rc)
-        return rc;
-    if ((rc = ellipses_of(g, o->surface, el, &n_el, &n_all, e)) != 0)
-        return rc; /* a malformed record is fatal, as in every stage */
-    if (n_all == 0 && fmt_group_find(g, "error"))
+    static struct seat_ellipse el[DRV_MAX_EL];
+    size_t n_el = 0, n_all = in->n_el;
+    const char *id = in->c.id;
+    int rc = 0;
+    ru->in = in;
+    ru->out = out;
+    ru->wr = out->wr;
+    for (size_t k = 0; k < n_all; k++)
+        if (strcmp(cmp_surface_of(&in->el[k]), o->surface) == 0)
+            el[n_el++] = in->el[k]; /* another surface's is not compared */
+    if (n_all == 0 && in->upstream_error)
         return 0; /* upstream failed this case: its error record went on */
     if (n_el == 0 && n_all > 0)
         cli_warn("warning: case %s has no contact patch on the %s (%zu on "
@@ -623,58 +597,39 @@ static int compare_case(struct run *ru, const struct fmt_group *g,
     return rc;
 }
 
-static int run(struct run *ru, int argc, char **argv, struct err *e)
+/* Only the case's id: the other case columns may be absent. */
+static int case_id(const struct fmt_record *rec, struct seat_case *c,
+                   struct err *e)
 {
-    const struct opts *o = ru->o;
-    const char *in_name = "<stdin>", *out_name = "<stdout>";
-    FILE *in = NULL, *out = stdout;
-    struct fmt_reader *rd = NULL;
-    struct fmt_group g;
-    fmt_group_init(&g);
-    int rc = 0;
-    if ((in = cli_open_in(o->in, &in_name, e)) == NULL)
-        return e->code;
-    struct fmt_atomic file = {"", "", NULL, 0};
-    if (o->out) {
-        if ((rc = fmt_atomic_open(&file, o->out, e)) != 0) {
-            out = NULL;
-            goto done;
-        }
-        out = file.f;
-        out_name = o->out;
-    }
-    if ((rc = fmt_reader_open(&rd, in, in_name, e)) != 0 ||
-        (rc = fmt_writer_open(&ru->wr, out, out_name, e)) != 0 ||
-        (rc = fmt_writer_provenance(ru->wr, SEAT_VERSION, argc, argv, e)) != 0)
-        goto done;
-    for (size_t s = 0; s < o->n_sensor; s++)
+    const char *id = fmt_record_str(rec, "id");
+    (void)e;
+    memset(c, 0, sizeof *c);
+    snprintf(c->id, sizeof c->id, "%s", id ? id : "");
+    return 0;
+}
+
+/* reads ellipse, writes metric and summary records itself; every error
+ * it returns is fatal (a frame it cannot compare is refused in place). */
+static const struct drv_stage compare_stage = {
+    "compare", DRV_ELLIPSE, 0, 0, NULL, 1, 1, case_id, compare_solve};
+
+/* Between open and close: the recordings' skipped lines as comments,
+ * then the driver. */
+static int body(struct drv_run *r, struct fmt_reader *rd,
+                struct fmt_writer *wr, void *ctx, struct err *e)
+{
+    struct run *ru = ctx;
+    for (size_t s = 0; s < ru->o->n_sensor; s++)
         if (sns_skipped(ru->fr[s].src) > 0) { /* nothing dropped silently */
             char msg[4400];
             snprintf(msg, sizeof msg, " seat-compare: skipped %ld line(s) at "
                      "the start of %s (incomplete)",
                      sns_skipped(ru->fr[s].src), sns_name(ru->fr[s].src));
-            if ((rc = fmt_writer_comment(ru->wr, msg, e)) != 0)
-                goto done;
+            int rc = fmt_writer_comment(wr, msg, e);
+            if (rc != 0)
+                return rc;
         }
-    int got;
-    while ((got = fmt_group_next(rd, ru->wr, &g, e)) == 1)
-        if ((rc = compare_case(ru, &g, e)) != 0)
-            goto done;
-    if (got < 0) {
-        rc = e->code;
-        goto done;
-    }
-    rc = fmt_writer_flush(ru->wr, e);
-done:
-    fmt_group_fini(&g);
-    fmt_writer_close(ru->wr);
-    fmt_reader_close(rd);
-    if (in != stdin)
-        fclose(in);
-    if (rc == 0 && out && out != stdout)
-        rc = fmt_atomic_commit(&file, e);
-    fmt_atomic_abort(&file);
-    return rc;
+    return drv_run_stream(r, rd, wr, e);
 }
 
 /* Open one recording, place it and select its frames. */
@@ -753,16 +708,15 @@ int main(int argc, char **argv)
     int rc = 0;
     for (size_t s = 0; s < o.n_sensor && rc == 0; s++)
         rc = open_recording(&o, &ru.fr[s], o.sensor[s], &e);
+    int status = rc;
     if (rc == 0)
-        rc = run(&ru, argc, argv, &e);
+        status = cli_stage_run(&compare_stage, &ru, o.in ? o.in : "-", o.out,
+                               argc, argv, body, &ru);
     for (size_t s = 0; s < o.n_sensor; s++)
         frames_free(&ru.fr[s]);
     free(ru.pt);
     free(ru.fr);
     opts_free(&o);
     sns_layout_free(lay);
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc ? rc : ru.failed ? err_status(ERR_DATA) : 0;
+    return rc != 0 ? cli_report(&e) : status;
 }

@@ -9,7 +9,7 @@
 #include "seg_load.h"
 #include "case_opts.h"
 #include "cli.h"
-#include "stage_io.h"
+#include "cli_stage.h"
 #include "segment_run.h"
 
 static const char usage_head[] =
@@ -63,6 +63,14 @@ static int build(const struct cli_caseargs *ca, const char *dir,
     return 0;
 }
 
+/* The cases of the option sweep (no -i), through the segment stage. */
+static int sweep(struct drv_run *r, struct fmt_reader *rd,
+                 struct fmt_writer *wr, void *set, struct err *e)
+{
+    (void)rd;
+    return segment_run_caseset(r, set, wr, e);
+}
+
 int main(int argc, char **argv)
 {
     static const struct option own[] = {
@@ -104,17 +112,10 @@ int main(int argc, char **argv)
         return cli_report(&e);
     if (in == NULL && build(&ca, dir, &m, &set, &pop, &e) != 0)
         return cli_report(&e);
-    struct segment_run r = {&m, dir, cli_report_cb, NULL, 0, 0};
-    struct fmt_stage_io io;
-    if (fmt_stage_open(&io, in, out, SEAT_VERSION, argc, argv, &e) != 0)
-        return cli_report(&e);
-    int rc = in ? segment_run_stream(&r, io.rd, io.wr, &e)
-                : segment_run_caseset(&r, &set, io.wr, &e);
-    if (fmt_stage_close(&io, rc == 0, rc == 0 ? &e : NULL) != 0 && rc == 0)
-        rc = e.code;
+    static struct segment_params sp;
+    segment_params_init(&sp, &m, dir);
+    int rc = cli_stage_run(&segment_stage, &sp, in, out, argc, argv,
+                           in ? NULL : sweep, &set);
     fmt_ansur2_free(&pop);
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc != 0 ? rc : r.n_failed > 0 ? err_status(ERR_MODEL) : 0;
+    return rc;
 }
