@@ -32,14 +32,11 @@ const char *cli_prog(void)
 void cli_usage_error(const char *fmt, ...)
 {
     va_list ap;
-    if (fmt != NULL) {
-        fprintf(stderr, "%s: ", prog);
-        va_start(ap, fmt);
-        vfprintf(stderr, fmt, ap);
-        va_end(ap);
-        fputc('\n', stderr);
-    }
-    fprintf(stderr, "Try '%s --help' for more information.\n", prog);
+    fprintf(stderr, "%s: ", prog);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputs(" (see --help)\n", stderr);
     exit(64);
 }
 
@@ -90,13 +87,16 @@ void cli_opt_range(const char *arg, const char *opt, long *first, long *last)
 
 int cli_report(const struct err *e)
 {
+    /* a usage error keeps the one form of cli_usage_error */
+    const char *tail = e->code == ERR_USAGE ? " (see --help)" : "";
     if (e->file[0] != '\0' && e->line > 0)
-        fprintf(stderr, "%s: %s:%ld: %s\n", prog, e->file, e->line, e->msg);
+        fprintf(stderr, "%s: %s:%ld: %s%s\n", prog, e->file, e->line, e->msg,
+                tail);
     else if (e->file[0] != '\0')
-        fprintf(stderr, "%s: %s: %s\n", prog, e->file, e->msg);
+        fprintf(stderr, "%s: %s: %s%s\n", prog, e->file, e->msg, tail);
     else
-        fprintf(stderr, "%s: %s\n", prog,
-                e->msg[0] ? e->msg : err_text(e->code));
+        fprintf(stderr, "%s: %s%s\n", prog,
+                e->msg[0] ? e->msg : err_text(e->code), tail);
     int st = err_status(e->code);
     return st ? st : 70;
 }
@@ -111,9 +111,7 @@ void cli_report_cb(void *ctx, const struct err *e)
 static _Noreturn void option_error(const char *before, const char *name,
                                    int name_len, const char *after)
 {
-    fprintf(stderr, "%s: %s'%.*s'%s (see --help)\n", prog, before, name_len,
-            name, after);
-    exit(64);
+    cli_usage_error("%s'%.*s'%s", before, name_len, name, after);
 }
 
 void cli_bad_option(int c, char *const argv[])

@@ -16,7 +16,8 @@
 void cli_init(const char *argv0);
 const char *cli_prog(void);
 
-/* Print "PROG: msg" and "Try 'PROG --help' ..." to stderr, exit 64. */
+/* Print the one line "PROG: msg (see --help)" to stderr, exit 64: the
+ * form of every usage error (PROG the basename cli_init kept). */
 _Noreturn void cli_usage_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)));
 
@@ -48,8 +49,8 @@ _Noreturn void cli_bad_option(int c, char *const argv[]);
 _Noreturn void cli_bad_argument(const char *arg);
 void cli_no_arguments(int argc, char *const argv[]);
 
-/* Print e as "PROG: FILE:LINE: message" (or "PROG: message") and return its
- * sysexits status. */
+/* Print e as "PROG: FILE:LINE: message" (or "PROG: message"), with
+ * " (see --help)" after an ERR_USAGE one, and return its sysexits status. */
 int cli_report(const struct err *e);
 
 /* Print "PROG: warning: ..." style free text to stderr. */
