@@ -12,7 +12,7 @@
 
 #include "atomic.h"
 #include "cli.h"
-#include "cli_place.h"
+#include "cli_sensor.h"
 #include "compare.h"
 #include "compare_series.h"
 #include "pl_compare_fig.h"
@@ -78,9 +78,9 @@ static const char usage[] =
     "                       picture that points up the backrest\n"
     "      --mirror         flip left and right\n"
     "      --calibration PA_PER_COUNT  pascals per raw count, if known\n"
-    "Reader options as in seat-frames: --format F, --layout FILE, --pitch\n"
-    "DU[:DV], --units U, --skip N, --label-field N, --tare first|min|VALUE,\n"
-    "--allow-negative.\n"
+    "Reader options as in seat-frames: --format F, -l/--layout NAME|FILE,\n"
+    "--pitch DU[:DV], --units U, --skip N, --label-field N,\n"
+    "--tare first|min|VALUE, --allow-negative.\n"
     "  -i, --input FILE     read the stream there (default: INPUT or stdin)\n"
     "  -o, --output FILE    write there (default: standard output)\n"
     "  -h, --help, -V, --version\n"
@@ -113,6 +113,7 @@ struct opts {
     const char *png, *png_data, *series_png; /* figures, or NULL */
     const char *layout, *in, *out, *roi_text;
     const char *surface; /* --surface, or NULL: the layout's, else back */
+    struct cli_sensor sn; /* the sensor options, copied into the below */
     struct sns_options so;
     struct sns_place pl;
     struct cmp_roi roi;
@@ -131,17 +132,6 @@ static void register_arg(const char *s, struct cmp_register *r)
     r->range_u_m = r->range_v_m = cli_opt_double(buf, "--register", 0, 1);
     r->step_u_m = r->step_v_m =
         colon ? cli_opt_double(colon + 1, "--register step", 1e-4, 1) : NAN;
-}
-
-static void add_sensor(struct opts *o, const char *path)
-{
-    const char **p = realloc(o->sensor, (o->n_sensor + 1) * sizeof *p);
-    if (p == NULL) {
-        cli_warn("out of memory");
-        exit(err_status(ERR_NOMEM));
-    }
-    o->sensor = p;
-    o->sensor[o->n_sensor++] = path;
 }
 
 /* --sensor-list FILE: a path a line; blank lines and # comments skipped.
@@ -170,7 +160,7 @@ static void sensor_list(struct opts *o, const char *list)
             exit(err_status(ERR_NOMEM));
         }
         o->listed[o->n_listed++] = path;
-        add_sensor(o, path);
+        cli_sensor_add(&o->sn, path);
     }
     int bad = ferror(f);
     free(line);
@@ -183,82 +173,46 @@ static void sensor_list(struct opts *o, const char *list)
 
 static void parse(int argc, char **argv, struct opts *o)
 {
-    enum { O_FRAMES = 256, O_LIST, O_RATE, O_SUMMARY, O_PNG, O_PNG_DATA,
-           O_SERIES_PNG, O_MEAN, O_PAD, O_REG, O_SHOW,
-           O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
-           O_LABEL, O_TARE, O_NEG, O_SURFACE };
+    enum { O_LIST = 256, O_RATE, O_SUMMARY, O_PNG, O_PNG_DATA,
+           O_SERIES_PNG, O_MEAN, O_REG, O_SHOW, O_SURFACE };
     static const struct option lo[] = {
-        {"sensor", required_argument, NULL, 's'},
+        CLI_SENSOR_LONGOPTS,
         {"sensor-list", required_argument, NULL, O_LIST},
         {"rate", required_argument, NULL, O_RATE},
         {"summary", no_argument, NULL, O_SUMMARY},
-        {"roi", required_argument, NULL, 'r'},
         {"surface", required_argument, NULL, O_SURFACE},
-        {"frames", required_argument, NULL, O_FRAMES},
         {"mean", no_argument, NULL, O_MEAN},
-        {"pad", required_argument, NULL, O_PAD},
         {"register", required_argument, NULL, O_REG},
         {"show", no_argument, NULL, O_SHOW},
         {"png", required_argument, NULL, O_PNG},
         {"png-data", required_argument, NULL, O_PNG_DATA},
         {"series-png", required_argument, NULL, O_SERIES_PNG},
-        CLI_PLACE_LONGOPTS,
-        {"format", required_argument, NULL, O_FORMAT},
-        {"layout", required_argument, NULL, 'l'},
-        {"pitch", required_argument, NULL, O_PITCH},
-        {"units", required_argument, NULL, O_UNITS},
-        {"skip", required_argument, NULL, O_SKIP},
-        {"label-field", required_argument, NULL, O_LABEL},
-        {"tare", required_argument, NULL, O_TARE},
-        {"allow-negative", no_argument, NULL, O_NEG},
         {"input", required_argument, NULL, 'i'},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0},
     };
-    struct err e = ERR_INIT;
-    struct cli_place place;
-    cli_place_init(&place);
+    struct cli_sensor *sn = &o->sn;
     int c;
-    while ((c = getopt_long(argc, argv, ":s:r:l:i:o:hV", lo, NULL)) != -1) {
-        const char *name = c == O_FORMAT ? "format" : c == O_PITCH ? "pitch"
-                         : c == O_UNITS ? "units" : c == O_SKIP ? "skip"
-                         : c == O_LABEL ? "label-field"
-                         : c == O_TARE ? "tare"
-                         : c == O_NEG ? "allow-negative" : NULL;
-        if (name) {
-            if (sns_option(&o->so, name, optarg, &e) != 0)
-                cli_usage_error("%s", e.msg);
-            continue;
-        }
+    while ((c = getopt_long(argc, argv, ":s:l:r:i:o:hV", lo, NULL)) != -1) {
         switch (c) {
-        case 's': add_sensor(o, optarg); break;
+        CLI_SENSOR_CASES: cli_sensor_option(sn, c, optarg); break;
         case O_LIST: sensor_list(o, optarg); break;
         case O_RATE: o->rate_Hz = cli_opt_double(optarg, "--rate", 1e-6, 1e6);
                      break;
         case O_SUMMARY: o->summary = 1; break;
-        case 'r':
-            if (cmp_roi_parse(optarg, &o->roi) != 0)
-                cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 "
-                                "(metres, V0 < V1, U0 < U1)", optarg);
-            o->roi_text = optarg;
-            break;
-        case O_FRAMES: cli_opt_range(optarg, "--frames", &o->first, &o->last); break;
         case O_MEAN: o->mean = 1; break;
         case O_SURFACE:
             if (strcmp(optarg, "back") != 0 && strcmp(optarg, "pan") != 0)
                 cli_usage_error("--surface: '%s' is not back or pan", optarg);
             o->surface = optarg;
             break;
-        case O_PAD: o->pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
         case O_REG: register_arg(optarg, &o->reg); o->use_reg = 1; break;
         case O_SHOW: o->show = 1; break;
         case O_PNG: o->png = optarg; break;
         case O_PNG_DATA: o->png_data = optarg; break;
         case O_SERIES_PNG: o->series_png = optarg; break;
-        CLI_PLACE_CASES: cli_place_option(&place, c, optarg); break;
-        case 'l': o->layout = optarg; break;
         case 'i': o->in = optarg; break;
         case 'o': o->out = optarg; break;
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
@@ -273,13 +227,25 @@ static void parse(int argc, char **argv, struct opts *o)
             cli_usage_error("one INPUT only (or -i FILE)");
         o->in = argv[optind];
     }
-    if (o->n_sensor == 0)
+    if (sn->n_path == 0)
         cli_usage_error("--sensor FILE is required");
+    cli_sensor_finish(sn, 0, NULL);
     if (o->in && strcmp(o->in, "-") != 0 && cli_is_hdf5(o->in))
         cli_usage_error("%s is an archive: seat-convert it to a stream", o->in);
     if (o->out && cli_is_h5_name(o->out))
         cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
-    cli_place_apply(&place, &o->pl); /* options win over the sidecar */
+    o->sensor = sn->path;
+    o->n_sensor = sn->n_path;
+    o->layout = sn->layout_path;
+    o->so = sn->so;
+    o->roi = sn->roi;
+    o->roi_text = sn->roi_text;
+    o->pad = sn->pad;
+    o->first = sn->first;
+    o->last = sn->last;
+    sns_place_init(&o->pl);
+    o->pl.v0_m = NAN; /* not given: see centre_on_roi */
+    cli_place_apply(&sn->place, &o->pl); /* options win over the sidecar */
 }
 
 /* The frames to compare: one placed frame per (selected frame, pad), read
@@ -718,13 +684,7 @@ int main(int argc, char **argv)
     struct err e = ERR_INIT;
     struct sns_layout *lay = NULL;
     cli_init(argv[0]);
-    sns_options_init(&o.so);
-    sns_place_init(&o.pl);
-    o.pl.v0_m = NAN; /* not given: see centre_on_roi */
-    cmp_roi_parse("0:0.5", &o.roi);
-    o.roi_text = "0:0.5";
-    o.first = 1;
-    o.last = 0;
+    cli_sensor_init(&o.sn);
     parse(argc, argv, &o);
     fmt_units_register(&cmp_summary_schema);
     if (o.layout && sns_layout_load(o.layout, &lay, &e) != 0) {
@@ -733,11 +693,8 @@ int main(int argc, char **argv)
     }
     o.so.layout = lay;
     if (o.surface && lay && strcmp(o.surface, lay->surface) != 0) {
-        cli_warn("--surface %s: the layout %s declares surface %s", o.surface,
-                 o.layout, lay->surface);
-        sns_layout_free(lay);
-        opts_free(&o);
-        return err_status(ERR_USAGE);
+        cli_usage_error("--surface %s: the layout %s declares surface %s",
+                        o.surface, o.sn.layout, lay->surface);
     }
     if (o.surface == NULL)
         o.surface = lay ? lay->surface : "back";

@@ -9,27 +9,26 @@
 
 #include "atomic.h"
 #include "cli.h"
+#include "cli_sensor.h"
 #include "compare.h"
 #include "compare_place.h"
 #include "sensor.h"
 #include "stream.h"
 
 static const char usage[] =
-    "usage: seat-frames [--format F] [--layout FILE] [--pitch DU[:DV]]\n"
-    "                   [--units U] [--skip N] [--label-field N]\n"
-    "                   [--tare first|min|VALUE] [--allow-negative]\n"
-    "                   [--frames A[:B]] [--ascii] [-o FILE] FILE\n"
+    "usage: seat-frames [SENSOR OPTIONS] [--ascii] [-o FILE] FILE\n"
     "Read a pressure-mat export and write one `frame` record per frame and\n"
     "pad: what the reader found, beside the vendor's own figures.\n"
     "\n"
-    "  -f, --format F       tekscan, xsensor, discrete, matrix, json (PoPu)\n"
+    "  -s, --sensor FILE    the export (or FILE, the operand)\n"
+    "      --format F       tekscan, xsensor, discrete, matrix, json (PoPu)\n"
     "                       or pliance (novel .asc)\n"
     "                       (default: recognised from the content; discrete\n"
     "                       when a layout is given and the file is neither\n"
     "                       export)\n"
-    "  -l, --layout FILE    discrete sensors: columns sensor,column,u_m,v_m,\n"
-    "                       w_m,h_m (e.g. datasets/sensors/sensomative-\n"
-    "                       backrest.csv)\n"
+    "  -l, --layout NAME|FILE  discrete sensors: columns sensor,column,u_m,\n"
+    "                       v_m,w_m,h_m; NAME is datasets/sensors/NAME.csv\n"
+    "                       (e.g. sensomative-backrest)\n"
     "      --pitch DU[:DV]  matrix, json: cell pitch along a row and between rows,\n"
     "                       m (DV defaults to DU)\n"
     "      --units U        matrix, discrete: raw (default), Pa, kPa, mmHg\n"
@@ -42,7 +41,12 @@ static const char usage[] =
     "      --allow-negative keep negative readings (default: refused, 65)\n"
     "      --frames A[:B]   only the frames numbered A to B, as the file\n"
     "                       numbers them (default: all)\n"
+    "      --pad N          only pad N of a multi-pad file (default: each)\n"
     "  -a, --ascii          print each frame as a text map, not records\n"
+    "  -r, --roi V0:V1[,U0:U1]  --ascii: outline this region (m) on the map\n"
+    "      --place FILE, --u0 M, --v0 M, --up EDGE, --mirror,\n"
+    "      --calibration PA_PER_COUNT  --ascii: place the frame as\n"
+    "                       seat-compare does (default: as the file lays it out)\n"
     "  -o, --output FILE    write there (default: standard output)\n"
     "  -h, --help           print this help and exit\n"
     "  -V, --version        print the version and exit\n"
@@ -60,48 +64,26 @@ static const char usage[] =
     "expected), 66 no input, 74 output error.\n";
 
 struct opts {
-    const char *path, *layout, *out;
-    struct sns_options so;
-    long first, last;
+    const char *path, *out;
+    struct cli_sensor sn;
+    struct sns_place pl; /* --ascii: where the frame is drawn */
     int ascii;
 };
 
 static void parse(int argc, char **argv, struct opts *o)
 {
     static const struct option lo[] = {
-        {"format", required_argument, NULL, 'f'},
-        {"layout", required_argument, NULL, 'l'},
-        {"pitch", required_argument, NULL, 'P'},
-        {"units", required_argument, NULL, 'U'},
-        {"skip", required_argument, NULL, 'S'},
-        {"label-field", required_argument, NULL, 'L'},
-        {"tare", required_argument, NULL, 'T'},
-        {"allow-negative", no_argument, NULL, 'N'},
-        {"frames", required_argument, NULL, 'F'},
+        CLI_SENSOR_LONGOPTS,
         {"ascii", no_argument, NULL, 'a'},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0},
     };
-    static const char *const names[] = {"pitch", "units", "skip",
-                                        "label-field", "tare",
-                                        "allow-negative"};
-    struct err e = ERR_INIT;
     int c;
-    while ((c = getopt_long(argc, argv, ":f:l:ao:hV", lo, NULL)) != -1) {
-        const char *name = c == 'f' ? "format" : c == 'P' ? names[0]
-                         : c == 'U' ? names[1] : c == 'S' ? names[2]
-                         : c == 'L' ? names[3] : c == 'T' ? names[4]
-                         : c == 'N' ? names[5] : NULL;
-        if (name) {
-            if (sns_option(&o->so, name, optarg, &e) != 0)
-                cli_usage_error("%s", e.msg);
-            continue;
-        }
+    while ((c = getopt_long(argc, argv, ":s:l:r:ao:hV", lo, NULL)) != -1) {
         switch (c) {
-        case 'l': o->layout = optarg; break;
-        case 'F': cli_opt_range(optarg, "--frames", &o->first, &o->last); break;
+        CLI_SENSOR_CASES: cli_sensor_option(&o->sn, c, optarg); break;
         case 'a': o->ascii = 1; break;
         case 'o': o->out = optarg; break;
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
@@ -109,30 +91,33 @@ static void parse(int argc, char **argv, struct opts *o)
         default: cli_bad_option(c, argv);
         }
     }
-    if (argc - optind > 1)
-        cli_bad_argument(argv[optind + 1]);
-    if (argc - optind != 1)
+    if (optind < argc)
+        cli_sensor_add(&o->sn, argv[optind++]);
+    cli_no_arguments(argc, argv);
+    if (o->sn.n_path == 0)
         cli_usage_error("no FILE given");
-    o->path = argv[optind];
+    cli_sensor_finish(&o->sn, 1, NULL);
+    o->path = o->sn.path[0];
     if (o->out && cli_is_h5_name(o->out))
         cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
+    sns_place_init(&o->pl);
+    cli_place_apply(&o->sn.place, &o->pl);
 }
 
 /* One frame of one pad as a text map, as the file lays it out. */
-static int ascii_map(FILE *out, const struct sns_frame *f, struct err *e)
+static int ascii_map(const struct opts *o, FILE *out,
+                     const struct sns_frame *f, struct err *e)
 {
-    struct sns_place pl;
     struct cmp_frame cf;
-    sns_place_init(&pl);
     cmp_frame_init(&cf);
-    int rc = cmp_place_frame(&pl, f, &cf, e);
+    int rc = cmp_place_frame(&o->pl, f, &cf, e);
     if (rc == 0) {
         static char buf[1 << 16];
         fprintf(out, "frame %ld pad %d%s%s%s: %zu x %zu, %s, line %ld\n",
                 f->frame, f->pad, f->pad_name[0] ? " (" : "", f->pad_name,
                 f->pad_name[0] ? ")" : "", f->rows, f->cols,
                 sns_units_name(f->units), f->line);
-        cmp_show(&cf, NULL, NULL, 0, 0, cf.calibrated ? "Pa" : "raw", buf,
+        cmp_show(&cf, NULL, o->sn.roi_given ? &o->sn.roi : NULL, 0, 0, cf.calibrated ? "Pa" : "raw", buf,
                  sizeof buf);
         fputs(buf, out);
         fputs("\n", out);
@@ -161,14 +146,16 @@ static int run(const struct opts *o, struct sns_source *s, FILE *out,
     }
     for (size_t i = 0; i < sns_n_frames(s) && rc == 0; i++) {
         long num = sns_frame_number(s, i);
-        if (o->last >= o->first && (num < o->first || num > o->last))
+        if (!cli_sensor_frame_wanted(&o->sn, num))
             continue;
         for (int p = 1; p <= sns_n_pads(s) && rc == 0; p++) {
+            if (o->sn.pad && p != o->sn.pad)
+                continue;
             const struct sns_frame *f;
             if ((rc = sns_read(s, i, p, &f, e)) != 0)
                 break;
             if (o->ascii) {
-                rc = ascii_map(out, f, e);
+                rc = ascii_map(o, out, f, e);
                 continue;
             }
             struct sns_frame_rec r;
@@ -191,14 +178,16 @@ int main(int argc, char **argv)
     struct sns_layout *lay = NULL;
     struct sns_source *s = NULL;
     cli_init(argv[0]);
-    sns_options_init(&o.so);
-    o.first = 1;
-    o.last = 0;
+    cli_sensor_init(&o.sn);
     parse(argc, argv, &o);
-    if (o.layout && sns_layout_load(o.layout, &lay, &e) != 0)
+    if (cli_sensor_load_layout(&o.sn, &lay, &e) != 0) {
+        cli_sensor_free(&o.sn);
         return cli_report(&e);
-    o.so.layout = lay;
-    int rc = sns_open(&s, o.path, &o.so, &e);
+    }
+    int rc = sns_open(&s, o.path, &o.sn.so, &e);
+    if (rc == 0 && o.sn.pad > sns_n_pads(s))
+        rc = err_set(&e, ERR_USAGE, "--pad %d: %s has %d pad(s)", o.sn.pad,
+                     o.path, sns_n_pads(s));
     FILE *out = stdout;
     const char *out_name = "<stdout>";
     struct fmt_atomic file = {"", "", NULL, 0};
@@ -210,6 +199,7 @@ int main(int argc, char **argv)
         rc = run(&o, s, out, out_name, argc, argv, &e);
     sns_close(s);
     sns_layout_free(lay);
+    cli_sensor_free(&o.sn);
     if (rc == 0 && out != stdout)
         rc = fmt_atomic_commit(&file, &e);
     fmt_atomic_abort(&file);
