@@ -186,3 +186,20 @@ int cli_sensor_frame_wanted(const struct cli_sensor *s, long num)
 {
     return s->last < s->first || (num >= s->first && num <= s->last);
 }
+
+int cli_sensor_check(const struct cli_sensor *s, struct sns_source *src,
+                     const char *path, struct err *e)
+{
+    size_t n = sns_n_frames(src), i = 0;
+    while (i < n && !cli_sensor_frame_wanted(s, sns_frame_number(src, i)))
+        i++;
+    if (n > 0 && i == n)
+        return err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
+                       "numbered so (its frames are %ld to %ld)", s->first,
+                       s->last, path, sns_frame_number(src, 0),
+                       sns_frame_number(src, n - 1));
+    if (s->pad > sns_n_pads(src))
+        return err_set(e, ERR_USAGE, "--pad %d: %s has %d pad(s)", s->pad,
+                       path, sns_n_pads(src));
+    return 0;
+}

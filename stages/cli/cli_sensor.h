@@ -104,4 +104,9 @@ int cli_sensor_load_layout(struct cli_sensor *s, struct sns_layout **lay,
 /* True if the frame numbered num is in --frames. */
 int cli_sensor_frame_wanted(const struct cli_sensor *s, long num);
 
+/* The recording src (named path) has pad --pad and a frame in --frames;
+ * else ERR_USAGE, in the one wording of every program. */
+int cli_sensor_check(const struct cli_sensor *s, struct sns_source *src,
+                     const char *path, struct err *e);
+
 #endif

@@ -119,7 +119,6 @@ struct opts {
     struct cmp_roi roi;
     struct cmp_register reg;
     int use_reg, mean, show, pad;
-    long first, last;
 };
 
 static void register_arg(const char *s, struct cmp_register *r)
@@ -241,8 +240,6 @@ static void parse(int argc, char **argv, struct opts *o)
     o->roi = sn->roi;
     o->roi_text = sn->roi_text;
     o->pad = sn->pad;
-    o->first = sn->first;
-    o->last = sn->last;
     sns_place_init(&o->pl);
     o->pl.v0_m = NAN; /* not given: see centre_on_roi */
     cli_place_apply(&sn->place, &o->pl); /* options win over the sidecar */
@@ -288,20 +285,10 @@ static int select_frames(const struct opts *o, struct frames *fr,
     fr->index = malloc(n * sizeof *fr->index);
     if (fr->index == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
-    for (size_t i = 0; i < n; i++) {
-        long num = sns_frame_number(fr->src, i);
-        if (o->last < o->first || (num >= o->first && num <= o->last))
+    for (size_t i = 0; i < n; i++)
+        if (cli_sensor_frame_wanted(&o->sn, sns_frame_number(fr->src, i)))
             fr->index[fr->n++] = i;
-    }
-    if (fr->n == 0)
-        return err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
-                       "numbered so (its frames are %ld to %ld)", o->first,
-                       o->last, fr->sensor, sns_frame_number(fr->src, 0),
-                       sns_frame_number(fr->src, n - 1));
-    if (o->pad > sns_n_pads(fr->src))
-        return err_set(e, ERR_USAGE, "--pad %d: %s has %d pad(s)", o->pad,
-                       fr->sensor, sns_n_pads(fr->src));
-    return 0;
+    return cli_sensor_check(&o->sn, fr->src, fr->sensor, e);
 }
 
 /* One frame's number, label and time (the file's, else from --rate). */

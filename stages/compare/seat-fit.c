@@ -12,7 +12,7 @@
 #include "atomic.h"
 #include "seg_load.h"
 #include "cli.h"
-#include "cli_place.h"
+#include "cli_sensor.h"
 #include "compare_fit.h"
 #include "material_data.h"
 #include "schema.h"
@@ -54,7 +54,8 @@ static const char usage[] =
     "                       datasets/materials/paper-cushion.csv, paper-tissue.csv)\n"
     "Placement and reader options as in seat-compare: --place FILE, --u0 M,\n"
     "--v0 M, --up EDGE, --mirror, --calibration PA_PER_COUNT, --format F,\n"
-    "-l/--layout FILE, --pitch DU[:DV], --units U, --skip N, --label-field N.\n"
+    "-l/--layout NAME|FILE, --pitch DU[:DV], --units U, --skip N,\n"
+    "--label-field N, --tare first|min|VALUE, --allow-negative.\n"
     "  -o, --output FILE    write there (default: standard output)\n"
     "  -h, --help, -V, --version\n"
     "\n"
@@ -103,12 +104,12 @@ struct opts {
     const char *seat_mat, *body_mat;
     const char *copt[64];
     int nc;
+    struct cli_sensor sn; /* the sensor options, copied into the below */
     struct sns_options so;
     struct sns_place pl;
     struct cmp_roi roi;
     struct cmp_fit_spec sp;
     int pad;
-    long first, last;
 };
 
 static void fit_list(const char *s, struct cmp_fit_spec *sp)
@@ -163,18 +164,14 @@ static void postures_arg(const char *s, struct cmp_fit_spec *sp)
 
 static void parse(int argc, char **argv, struct opts *o)
 {
-    enum { O_FIT = 256, O_TR, O_RR, O_POSTURES, O_FRAMES, O_PAD,
-           O_FORMAT, O_PITCH, O_UNITS, O_SKIP, O_LABEL, O_SEATMAT, O_BODYMAT,
+    enum { O_FIT = 256, O_TR, O_RR, O_POSTURES, O_SEATMAT, O_BODYMAT,
            O_CASE };
     static const struct option lo[] = {
-        {"sensor", required_argument, NULL, 's'},
+        CLI_SENSOR_LONGOPTS,
         {"fit", required_argument, NULL, O_FIT},
         {"tilt-range", required_argument, NULL, O_TR},
         {"recline-range", required_argument, NULL, O_RR},
         {"postures", required_argument, NULL, O_POSTURES},
-        {"frames", required_argument, NULL, O_FRAMES},
-        {"pad", required_argument, NULL, O_PAD},
-        {"roi", required_argument, NULL, 'r'},
         {"posture", required_argument, NULL, O_CASE},
         {"recline", required_argument, NULL, O_CASE},
         {"tilt", required_argument, NULL, O_CASE},
@@ -187,33 +184,16 @@ static void parse(int argc, char **argv, struct opts *o)
         {"seat", required_argument, NULL, O_CASE},
         {"seat-material", required_argument, NULL, O_SEATMAT},
         {"body-material", required_argument, NULL, O_BODYMAT},
-        CLI_PLACE_LONGOPTS,
-        {"format", required_argument, NULL, O_FORMAT},
-        {"layout", required_argument, NULL, 'l'},
-        {"pitch", required_argument, NULL, O_PITCH},
-        {"units", required_argument, NULL, O_UNITS},
-        {"skip", required_argument, NULL, O_SKIP},
-        {"label-field", required_argument, NULL, O_LABEL},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0},
     };
-    struct err e = ERR_INIT;
-    struct cli_place place;
+    struct cli_sensor *sn = &o->sn;
     int li = 0, c;
-    cli_place_init(&place);
-    while ((c = getopt_long(argc, argv, ":s:r:l:o:hV", lo, &li)) != -1) {
-        const char *name = c == O_FORMAT ? "format" : c == O_PITCH ? "pitch"
-                         : c == O_UNITS ? "units" : c == O_SKIP ? "skip"
-                         : c == O_LABEL ? "label-field" : NULL;
-        if (name) {
-            if (sns_option(&o->so, name, optarg, &e) != 0)
-                cli_usage_error("%s", e.msg);
-            continue;
-        }
+    while ((c = getopt_long(argc, argv, ":s:l:r:o:hV", lo, &li)) != -1) {
         switch (c) {
-        case 's': o->sensor = optarg; break;
+        CLI_SENSOR_CASES: cli_sensor_option(sn, c, optarg); break;
         case O_FIT: fit_list(optarg, &o->sp); break;
         case O_TR: range_arg(optarg, "--tilt-range", 0, 1, &o->sp.tilt_lo,
                              &o->sp.tilt_hi); break;
@@ -221,14 +201,6 @@ static void parse(int argc, char **argv, struct opts *o)
                              &o->sp.recline_lo_deg, &o->sp.recline_hi_deg);
                    break;
         case O_POSTURES: postures_arg(optarg, &o->sp); break;
-        case O_FRAMES: cli_opt_range(optarg, "--frames", &o->first, &o->last); break;
-        case O_PAD: o->pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
-        case 'r':
-            if (cmp_roi_parse(optarg, &o->roi) != 0)
-                cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 "
-                                "(metres, V0 < V1, U0 < U1)", optarg);
-            o->roi_text = optarg;
-            break;
         case O_CASE:
             if (o->nc + 2 > 64)
                 cli_usage_error("too many case options");
@@ -237,8 +209,6 @@ static void parse(int argc, char **argv, struct opts *o)
             break;
         case O_SEATMAT: o->seat_mat = optarg; break;
         case O_BODYMAT: o->body_mat = optarg; break;
-        CLI_PLACE_CASES: cli_place_option(&place, c, optarg); break;
-        case 'l': o->layout = optarg; break;
         case 'o': o->out = optarg; break;
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
         case 'V': exit(cli_version());
@@ -246,11 +216,20 @@ static void parse(int argc, char **argv, struct opts *o)
         }
     }
     cli_no_arguments(argc, argv);
-    if (o->sensor == NULL)
+    if (sn->n_path == 0)
         cli_usage_error("--sensor FILE is required");
+    cli_sensor_finish(sn, 1, NULL);
     if (o->out && cli_is_h5_name(o->out))
         cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
-    cli_place_apply(&place, &o->pl); /* options win over the sidecar */
+    o->sensor = sn->path[0];
+    o->layout = sn->layout_path;
+    o->so = sn->so;
+    o->roi = sn->roi;
+    o->roi_text = sn->roi_text;
+    o->pad = sn->pad;
+    sns_place_init(&o->pl);
+    o->pl.v0_m = NAN; /* not given: centred on the ROI, as seat-compare */
+    cli_place_apply(&sn->place, &o->pl); /* options win over the sidecar */
 }
 
 /* The model: datasets, the base case from the case options, its seat and
@@ -339,7 +318,7 @@ static int fit_all(const struct opts *o, const struct model *m,
     size_t n = sns_n_frames(src);
     for (size_t i = 0; i < n && rc == 0; i++) {
         long num = sns_frame_number(src, i);
-        if (!(o->last < o->first || (num >= o->first && num <= o->last)))
+        if (!cli_sensor_frame_wanted(&o->sn, num))
             continue;
         for (int p = 1; p <= pads && rc == 0; p++) {
             if (o->pad && p != o->pad)
@@ -367,21 +346,19 @@ static int fit_all(const struct opts *o, const struct model *m,
 static int check_selection(const struct opts *o, struct sns_source *src,
                            struct err *e)
 {
-    size_t n = sns_n_frames(src), first = n;
-    for (size_t i = 0; i < n && first == n; i++) {
-        long num = sns_frame_number(src, i);
-        if (o->last < o->first || (num >= o->first && num <= o->last))
-            first = i;
-    }
+    size_t n = sns_n_frames(src), first = 0;
+    int rc = cli_sensor_check(&o->sn, src, o->sensor, e);
+    if (rc)
+        return rc;
+    while (first < n && !cli_sensor_frame_wanted(&o->sn,
+                                                 sns_frame_number(src, first)))
+        first++;
     if (first == n)
-        return err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
-                       "numbered so (its frames are %ld to %ld)", o->first,
-                       o->last, o->sensor, sns_frame_number(src, 0),
-                       sns_frame_number(src, n - 1));
+        return err_set(e, ERR_DATA, "%s: no frames", o->sensor);
     const struct sns_frame *f;
     struct cmp_frame placed;
     cmp_frame_init(&placed);
-    int rc = sns_read(src, first, o->pad ? o->pad : 1, &f, e);
+    rc = sns_read(src, first, o->pad ? o->pad : 1, &f, e);
     if (rc == 0)
         rc = cmp_place_frame(&o->pl, f, &placed, e);
     size_t in = 0;
@@ -442,14 +419,8 @@ int main(int argc, char **argv)
     struct sns_layout *lay = NULL;
     struct sns_source *src = NULL;
     cli_init(argv[0]);
-    sns_options_init(&o.so);
-    sns_place_init(&o.pl);
-    o.pl.v0_m = NAN; /* not given: centred on the ROI, as seat-compare */
-    cmp_roi_parse("0:0.5", &o.roi);
-    o.roi_text = "0:0.5";
+    cli_sensor_init(&o.sn);
     cmp_fit_spec_init(&o.sp);
-    o.first = 1;
-    o.last = 0;
     parse(argc, argv, &o);
     fmt_units_register(&fit_schema);
     int rc = load_model(&o, &m, &e);
@@ -458,9 +429,6 @@ int main(int argc, char **argv)
     o.so.layout = lay;
     if (rc == 0)
         rc = sns_open(&src, o.sensor, &o.so, &e);
-    if (rc == 0 && o.pad > sns_n_pads(src))
-        rc = err_set(&e, ERR_USAGE, "--pad %d: %s has %d pad(s)", o.pad,
-                     o.sensor, sns_n_pads(src));
     if (rc == 0 && isnan(o.pl.v0_m)) {
         const struct sns_frame *f;
         rc = sns_read(src, 0, 1, &f, &e);
@@ -474,6 +442,7 @@ int main(int argc, char **argv)
         rc = run(&o, &m, src, argc, argv, &e);
     sns_close(src);
     sns_layout_free(lay);
+    cli_sensor_free(&o.sn);
     if (rc != 0)
         return cli_report(&e);
     return cli_close_stdout();

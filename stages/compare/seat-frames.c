@@ -185,9 +185,8 @@ int main(int argc, char **argv)
         return cli_report(&e);
     }
     int rc = sns_open(&s, o.path, &o.sn.so, &e);
-    if (rc == 0 && o.sn.pad > sns_n_pads(s))
-        rc = err_set(&e, ERR_USAGE, "--pad %d: %s has %d pad(s)", o.sn.pad,
-                     o.path, sns_n_pads(s));
+    if (rc == 0)
+        rc = cli_sensor_check(&o.sn, s, o.path, &e);
     FILE *out = stdout;
     const char *out_name = "<stdout>";
     struct fmt_atomic file = {"", "", NULL, 0};
