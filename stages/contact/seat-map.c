@@ -11,6 +11,7 @@
 #include "archive.h"
 #include "body_data.h"
 #include "cli.h"
+#include "cli_sensor.h"
 #include "map.h"
 #include "map_bands.h"
 #include "map_out.h"
@@ -45,7 +46,11 @@ static const char usage[] =
     "                          `surface` column says where it is (empty: back)\n"
     "  --case ID               only the case with this id (none: exit 65)\n"
     "  --title TEXT            the PNG's figure title\n"
-    "  --roi U0,U1,V0,V1       a rectangle (m) drawn on every PNG panel\n"
+    "  -r, --roi V0:V1[,U0:U1] region of interest (m; v up the backrest or\n"
+    "                          along the pan, u lateral; default u: the whole\n"
+    "                          width), as seat-compare takes it: outlined on\n"
+    "                          every PNG panel; --ascii adds its cells (those\n"
+    "                          whose centre lies in it) and their load\n"
     "  --cols N                the ASCII map's width in characters (default 80)\n"
     "Grid (default: v 0-0.5 m, the seat's width centred on the mid-line,\n"
     "5 mm cells):\n"
@@ -76,7 +81,8 @@ struct opts {
     double u0, du, width, v0, dv;
     long nu, nv;
     int has_roi;
-    struct fmt_map_roi roi;
+    struct cmp_roi roi;
+    const char *roi_text;
 };
 
 struct panel_store {
@@ -84,6 +90,7 @@ struct panel_store {
     char title[MAP_MAX_PANELS][192];
     float *cells[MAP_MAX_PANELS];
     struct fmt_map_band bands[MAP_MAX_PANELS][SEAT_N_SEG];
+    struct fmt_map_roi roi[MAP_MAX_PANELS];
     size_t n;
 };
 
@@ -110,7 +117,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {"input", 1, NULL, 'i'},  {"help", 0, NULL, 'h'},
         {"version", 0, NULL, 'V'}, {NULL, 0, NULL, 0}};
     int c;
-    while ((c = getopt_long(argc, argv, ":o:i:hV", lo, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":o:i:r:hV", lo, NULL)) != -1) {
         switch (c) {
         case 'a': o->ascii = 1; break;
         case 'p': o->png = optarg; break;
@@ -141,17 +148,11 @@ static void parse(int argc, char **argv, struct opts *o)
         case 9: o->pan_width = cli_opt_double(optarg, "--pan-width-m", 0.05, 2); break;
         case 'd': o->dir = optarg; break;
         case 'i': o->in = optarg; break;
-        case 'r': {
-            struct fmt_map_roi *r = &o->roi;
-            char tail;
-            if (sscanf(optarg, "%lf,%lf,%lf,%lf%c", &r->u0_m, &r->u1_m,
-                       &r->v0_m, &r->v1_m, &tail) != 4 ||
-                !(r->u1_m > r->u0_m && r->v1_m > r->v0_m))
-                cli_usage_error("--roi: '%s' is not U0,U1,V0,V1 with U0 < U1 "
-                                "and V0 < V1 (m)", optarg);
+        case 'r':
+            cli_roi_parse(optarg, &o->roi);
+            o->roi_text = optarg;
             o->has_roi = 1;
             break;
-        }
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
         case 'V': exit(cli_version());
         default: cli_bad_option(c, argv);
@@ -413,6 +414,36 @@ static int surface_map(const struct grids *gs, int s,
 }
 
 /* The ASCII block of one surface's map: a summary line, the map. */
+/* The ROI on a panel: u without a range is the grid's width. */
+static struct fmt_map_roi panel_roi(const struct cmp_roi *r,
+                                    const struct map_grid *g)
+{
+    double u_end = g->u0_m + (double)g->nu * g->du_m;
+    return (struct fmt_map_roi){fmax(r->u0_m, g->u0_m), fmin(r->u1_m, u_end),
+                                r->v0_m, r->v1_m};
+}
+
+/* The cells of the map whose centres lie in the ROI (cmp_roi_has, the
+ * rule seat-compare counts by) and their load, N. */
+static void roi_line(const struct opts *o, const struct fmt_map_panel *p)
+{
+    const struct map_grid *g = p->grid;
+    double load_N = 0;
+    size_t n = 0;
+    for (size_t iv = 0; iv < g->nv; iv++)
+        for (size_t iu = 0; iu < g->nu; iu++) {
+            double u0 = g->u0_m + (double)iu * g->du_m;
+            double v0 = g->v0_m + (double)iv * g->dv_m;
+            struct cmp_cell c = {u0, u0 + g->du_m, v0, v0 + g->dv_m, 0, 0, 0};
+            if (!cmp_roi_has(&o->roi, &c, 0, 0))
+                continue;
+            n++;
+            load_N += (double)p->cells[iv * g->nu + iu] * g->du_m * g->dv_m;
+        }
+    fprintf(stdout, "roi %s: %zu cells, load %.4g N\n", o->roi_text, n,
+            load_N);
+}
+
 static int ascii_out(const struct opts *o, const char *title,
                      const char *label, const struct fmt_map_panel *p,
                      size_t n, double sumF, struct err *e)
@@ -423,6 +454,8 @@ static int ascii_out(const struct opts *o, const char *title,
     if (fabs(sumF - tot) > 1e-6 * sumF)
         fprintf(stdout, " (%.3g N off the grid)", sumF - tot);
     fputc('\n', stdout);
+    if (o->has_roi)
+        roi_line(o, p);
     int rc = fmt_map_ascii(stdout, p, o->cols, e);
     fputc('\n', stdout);
     return rc;
@@ -461,8 +494,11 @@ static int one_case(const struct opts *o, const struct fmt_group *gr,
         const char *label = s == SURF_PAN ? "  seat pan"
                             : both        ? "  backrest"
                                           : "";
-        struct fmt_map_panel p = {NULL, s == SURF_PAN ? &gs->pan : &gs->back,
-                                  cells, o->has_roi ? &o->roi : NULL, NULL};
+        const struct map_grid *grid = s == SURF_PAN ? &gs->pan : &gs->back;
+        struct fmt_map_roi roi = o->has_roi ? panel_roi(&o->roi, grid)
+                                            : (struct fmt_map_roi){0, 0, 0, 0};
+        struct fmt_map_panel p = {NULL, grid, cells,
+                                  o->has_roi ? &roi : NULL, NULL};
         p.surface = s == SURF_PAN ? SEAT_SURFACE_PAN : SEAT_SURFACE_BACK;
         if (o->ascii && (o->surface & s))
             rc = ascii_out(o, title, label, &p, m, sumF, e);
@@ -480,6 +516,10 @@ static int one_case(const struct opts *o, const struct fmt_group *gr,
             if (have_seg) {
                 p.bands = ps->bands[ps->n];
                 p.n_bands = seg_bands(seg, c.recline_deg, s, ps->bands[ps->n]);
+            }
+            if (p.roi) {
+                ps->roi[ps->n] = roi;
+                p.roi = &ps->roi[ps->n];
             }
             ps->p[ps->n] = p;
             ps->cells[ps->n++] = cells;

@@ -13,7 +13,7 @@ if command -v gnuplot >/dev/null; then
     seat-segment --posture normal,erected --recline 135 | seat-forces | seat-contact \
       | seat-map --png fig6.png --title "normal vs erected, 135 deg"
     seat-segment --recline 135 --tilt 0.3 | seat-forces | seat-contact \
-      | seat-map --png fig8.png --roi -0.1,0.1,0.08,0.2
+      | seat-map --png fig8.png --roi 0.08:0.2,-0.1:0.1
     for f in map135.png fig6.png fig8.png; do
         [ "$(od -An -tx1 -N4 $f | tr -d ' \n')" = 89504e47 ]
     done

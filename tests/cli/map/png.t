@@ -2,7 +2,7 @@
 # renamed into place; a failing gnuplot leaves no file behind.
 command -v gnuplot >/dev/null || { echo "no gnuplot"; exit 77; }
 set -e
-seat-map --png two.png --roi -0.1,0.1,0.08,0.2 --title "two cases" \
+seat-map --png two.png --roi 0.08:0.2,-0.1:0.1 --title "two cases" \
     -i "$TOP/tests/cli/map/ellipses.csv"
 [ -s two.png ]
 # the 8-byte PNG signature
