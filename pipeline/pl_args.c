@@ -50,11 +50,19 @@ const char pl_usage_run[] =
     "      --grid-mm MM       map cell size, mm, " PL_STR(PL_CELL_MM_MIN) " to "
     PL_STR(PL_CELL_MM_MAX) " (default 5)\n"
     "      --no-maps          records only, no /maps\n"
-    "      --sensor FILE      compare every case with the frame of FILE that has\n"
+    "  -s, --sensor FILE      compare every case with the frame of FILE that has\n"
     "                         the largest total reading (a `metric` record per\n"
     "                         case; the frame goes into /sensor)\n"
-    "      --sensor-layout FILE  sensor positions of a discrete mat\n"
-    "      --roi V0:V1[,U0:U1]  region compared, m (default 0:0.5)\n"
+    "  -l, --layout NAME|FILE sensor positions of a discrete mat (NAME:\n"
+    "                         datasets/sensors/NAME.csv; --sensor-layout is\n"
+    "                         the old name)\n"
+    "  -r, --roi V0:V1[,U0:U1]  region compared, m (default 0:0.5)\n"
+    "      --frames A[:B], --pad N  the frames (and the pad) the largest is\n"
+    "                         taken from (default: all, pad 1)\n"
+    "      --format F, --pitch DU[:DV], --units U, --skip N, --label-field N,\n"
+    "      --tare first|min|VALUE, --allow-negative  read it (as seat-frames)\n"
+    "      --place FILE, --u0 M, --v0 M, --up EDGE, --mirror,\n"
+    "      --calibration PA_PER_COUNT  place it (as seat-compare)\n"
     "  -j, --jobs N           worker threads (default: every CPU when there are\n"
     "                         more than 2000 cases, else 1)\n"
     "      --shard K/N        only the K-th of N equal parts (case ids stay);\n"
@@ -89,15 +97,16 @@ const char pl_usage_paper[] =
     "                         ones, recordings/ in the datasets folder);\n"
     "                         the backrest frames are read from\n"
     "                         DIR/sensomative_wheelchair/data/csv_files/user1_s1.csv\n"
-    "      --sensor FILE      another recording instead (with --sensor-layout)\n"
-    "      --sensor-layout FILE  layout of a discrete mat (default\n"
-    "                         datasets/sensors/sensomative-backrest.csv)\n"
+    "  -s, --sensor FILE      another recording instead (with --layout)\n"
+    "  -l, --layout NAME|FILE layout of a discrete mat (default\n"
+    "                         sensomative-backrest); the other sensor options\n"
+    "                         as for a run\n"
     "  -j, --jobs N, --grid-mm MM, --datasets DIR, -q: as for a run\n";
 
 enum {
-    OPT_DATASETS = 256, OPT_GRID, OPT_NO_MAPS, OPT_SENSOR, OPT_LAYOUT,
+    OPT_DATASETS = 256, OPT_GRID, OPT_NO_MAPS,
     OPT_SHARD, OPT_PIPES, OPT_VERSION, OPT_ROOT, OPT_FIGURES, OPT_PROGRESS,
-    OPT_NO_PROGRESS, OPT_CASE, OPT_ROI, OPT_STATS
+    OPT_NO_PROGRESS, OPT_CASE, OPT_STATS
 };
 
 /* The environment is hostile: show at most 40 printable characters. */
@@ -207,6 +216,15 @@ int pl_opts_sweep_key(const struct pl_opts *o, char **out)
                           "roi", o->roi ? o->roi : ""};
     for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++)
         bad |= key_add(&buf, &len, &cap, rest[i]);
+    /* how the recording is read, chosen and placed (the layout and a
+     * --place file are inputs, checksummed): each option and value */
+    for (int i = 0; i < o->sn.argc; i++) {
+        if (strcmp(o->sn.argv[i], "--layout") == 0) {
+            i++;
+            continue;
+        }
+        bad |= key_add(&buf, &len, &cap, o->sn.argv[i]);
+    }
     if (bad) {
         free(buf);
         return -1;
@@ -223,10 +241,9 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         {"datasets", required_argument, NULL, OPT_DATASETS},
         {"grid-mm", required_argument, NULL, OPT_GRID},
         {"no-maps", no_argument, NULL, OPT_NO_MAPS},
-        {"sensor", required_argument, NULL, OPT_SENSOR},
-        {"sensor-layout", required_argument, NULL, OPT_LAYOUT},
+        CLI_SENSOR_LONGOPTS,
+        {"sensor-layout", required_argument, NULL, CLI_OPT_LAYOUT},
         {"sensor-root", required_argument, NULL, OPT_ROOT},
-        {"roi", required_argument, NULL, OPT_ROI},
         {"stats", no_argument, NULL, OPT_STATS},
         {"figures", required_argument, NULL, OPT_FIGURES},
         {"jobs", required_argument, NULL, 'j'},
@@ -257,9 +274,10 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
     int c, idx;
 
     memset(o, 0, sizeof *o);
+    cli_sensor_init(&o->sn);
     o->cell_mm = PL_DEFAULT_CELL_MM;
     o->progress = -1;
-    while ((c = getopt_long(argc, argv, ":i:o:j:nqhV", longopts, &idx)) != -1) {
+    while ((c = getopt_long(argc, argv, ":i:o:j:s:l:r:nqhV", longopts, &idx)) != -1) {
         switch (c) {
         case 'i': o->in_path = optarg; break;
         case 'o': o->out_path = optarg; break;
@@ -269,10 +287,8 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
                                         PL_CELL_MM_MAX);
             break;
         case OPT_NO_MAPS: o->no_maps = 1; break;
-        case OPT_SENSOR: o->sensor = optarg; break;
-        case OPT_LAYOUT: o->sensor_layout = optarg; break;
+        CLI_SENSOR_CASES: cli_sensor_option(&o->sn, c, optarg); break;
         case OPT_ROOT: o->sensor_root = optarg; break;
-        case OPT_ROI: o->roi = optarg; break;
         case OPT_STATS: o->stats = 1; break;
         case OPT_FIGURES: o->figures = optarg; break;
         case 'j': o->jobs = (int)cli_opt_long(optarg, "--jobs", 1, 256); break;
@@ -302,6 +318,10 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
         }
     }
     cli_no_arguments(argc, argv);
+    cli_sensor_finish(&o->sn, 1, o->datasets);
+    o->sensor = o->sn.n_path ? o->sn.path[0] : NULL;
+    o->sensor_layout = o->sn.layout_path;
+    o->roi = o->sn.roi_given ? o->sn.roi_text : NULL;
     if (is_paper)
         return;
     if (!o->out_path && !o->dry_run)

@@ -32,15 +32,12 @@ static int stopped(struct fmt_archive *ar, const char *out, struct err *e)
     return st;
 }
 
-#define PL_DEFAULT_ROI "0:0.5" /* the whole backrest, as seat-compare */
+#define PL_DEFAULT_ROI CLI_ROI_DEFAULT /* the whole backrest */
 
 /* The middle height of the compared region, for placing a gridded mat. */
 static double roi_mid(const struct pl_opts *o)
 {
-    struct cmp_roi r;
-    if (cmp_roi_parse(o->roi ? o->roi : PL_DEFAULT_ROI, &r) != 0)
-        cli_usage_error("--roi: '%s' is not V0:V1[,U0:U1]", o->roi);
-    return 0.5 * (r.v0_m + r.v1_m);
+    return 0.5 * (o->sn.roi.v0_m + o->sn.roi.v1_m);
 }
 
 struct compare_ctx {
@@ -165,7 +162,8 @@ int pl_cmd_run(struct pl_opts *o)
     if (pl_setup_load(&s, o->datasets, !o->no_maps, o->cell_mm * 1e-3, &e))
         return cli_report(&e);
     if (o->sensor &&
-        pl_sensor_open(&sn, o->sensor, o->sensor_layout, NULL, roi_mid(o), &e) != 0)
+        pl_sensor_open(&sn, o->sensor, o->sensor_layout, NULL, roi_mid(o),
+                       &o->sn, &e) != 0)
         return cli_report(&e);
     if (o->dry_run) {
         /* the plan of a sweep the run would refuse is refused too */
@@ -181,6 +179,8 @@ int pl_cmd_run(struct pl_opts *o)
         pl_setup_input(&s, o->sensor);
         if (o->sensor_layout)
             pl_setup_input(&s, o->sensor_layout);
+        if (o->sn.place.file)
+            pl_setup_input(&s, o->sn.place.file);
     }
     if (o->via_pipes)
         return pl_pipes_run(o, &s, o->sensor ? &sn : NULL);

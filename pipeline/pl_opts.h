@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 
+#include "cli_sensor.h"
 #include "pl_sweep.h"
 
 #define PL_DEFAULT_CELL_MM 5.0
@@ -20,10 +21,11 @@ struct pl_opts {
     const char *in_path;     /* -i: a case file; NULL: the case options */
     const char *out_path;    /* -o: FILE.h5 */
     const char *datasets;    /* --datasets; NULL: cli_datasets_dir() */
+    struct cli_sensor sn;    /* the sensor options (cli_sensor.h) */
     const char *sensor;      /* --sensor FILE: compare against its frames */
-    const char *sensor_layout; /* --sensor-layout FILE (discrete mats) */
+    const char *sensor_layout; /* --layout (--sensor-layout), resolved */
     const char *sensor_root; /* paper: folder of the recordings */
-    const char *roi;         /* --roi V0:V1[,U0:U1] for --sensor */
+    const char *roi;         /* --roi V0:V1[,U0:U1] for --sensor, or NULL */
     const char *figures;     /* paper: folder for the PNG figures */
     struct pl_sweep sweep;
     double cell_mm;          /* --grid-mm */

@@ -285,7 +285,7 @@ int pl_cmd_paper(struct pl_opts *o)
                  spath);
     } else if (pl_sensor_open(&sn, spath, o->sensor || o->sensor_layout
                               ? o->sensor_layout : lpath, ppath,
-                              LUMBAR_MID_M, &e) != 0) {
+                              LUMBAR_MID_M, &o->sn, &e) != 0) {
         return cli_report(&e);
     } else {
         have_sensor = 1;

@@ -19,7 +19,7 @@
 #include "pl_signal.h"
 
 #define MAX_STAGES 4
-#define MAX_ARGS (PL_SWEEP_MAX_ARGS + 8)
+#define MAX_ARGS (PL_SWEEP_MAX_ARGS + CLI_SENSOR_MAX_ARGS + 8)
 
 struct stage {
     const char *name;
@@ -62,9 +62,18 @@ static int build(const struct pl_opts *o, const struct pl_sensor *sn,
         add(&st[n], "seat-compare");
         add(&st[n], "--sensor");
         add(&st[n], o->sensor);
-        if (o->sensor_layout) {
-            add(&st[n], "--layout");
-            add(&st[n], o->sensor_layout);
+        /* the sensor options as given, the layout resolved, --frames
+         * replaced by the frame the in-process run takes (below) */
+        for (int i = 0; i < o->sn.argc; i++) {
+            const char *a = o->sn.argv[i];
+            if (strcmp(a, "--frames") == 0 || strcmp(a, "--layout") == 0)
+                i++;
+            if (strcmp(a, "--layout") == 0) {
+                add(&st[n], a);
+                add(&st[n], o->sensor_layout);
+            } else if (strcmp(a, "--frames") != 0) {
+                add(&st[n], a);
+            }
         }
         if (sn) { /* the frame the in-process run takes */
             snprintf(frames, sizeof frames, "%ld:%ld", sn->frame, sn->frame);
@@ -72,7 +81,7 @@ static int build(const struct pl_opts *o, const struct pl_sensor *sn,
             add(&st[n], frames);
         }
         add(&st[n], "--roi");
-        add(&st[n], o->roi ? o->roi : "0:0.5");
+        add(&st[n], o->sn.roi_text);
         n++;
     }
     return n;

@@ -47,7 +47,8 @@ static double frame_total(const struct sns_frame *f)
 
 int pl_sensor_open(struct pl_sensor *s, const char *path,
                    const char *layout_path, const char *place_path,
-                   double centre_v_m, struct err *e)
+                   double centre_v_m, const struct cli_sensor *opt,
+                   struct err *e)
 {
     struct sns_source *src = NULL;
     struct sns_options o;
@@ -60,18 +61,23 @@ int pl_sensor_open(struct pl_sensor *s, const char *path,
     register_schemas();
     cmp_frame_init(&s->placed);
     snprintf(s->path, sizeof s->path, "%s", path);
-    sns_options_init(&o);
+    o = opt->so;
+    s->pad = opt->pad ? opt->pad : 1;
     if (layout_path) {
         if ((rc = sns_layout_load(layout_path, &s->layout, e)) != 0)
             return rc;
-        o.format = SNS_DISCRETE;
+        if (o.format == SNS_AUTO)
+            o.format = SNS_DISCRETE;
         o.layout = s->layout;
     }
-    if ((rc = sns_open(&src, path, &o, e)) != 0)
+    if ((rc = sns_open(&src, path, &o, e)) != 0 ||
+        (rc = cli_sensor_check(opt, src, path, e)) != 0)
         goto out;
     s->n_frames = sns_n_frames(src);
     for (size_t i = 0; i < s->n_frames; i++) {
-        if ((rc = sns_read(src, i, 1, &f, e)) != 0)
+        if (!cli_sensor_frame_wanted(opt, sns_frame_number(src, i)))
+            continue;
+        if ((rc = sns_read(src, i, s->pad, &f, e)) != 0)
             goto out;
         double t = frame_total(f);
         if (t > best) {
@@ -83,7 +89,7 @@ int pl_sensor_open(struct pl_sensor *s, const char *path,
         rc = err_set(e, ERR_DATA, "%s: no frames", path);
         goto out;
     }
-    if ((rc = sns_read(src, s->index, 1, &f, e)) != 0)
+    if ((rc = sns_read(src, s->index, s->pad, &f, e)) != 0)
         goto out;
     s->frame = f->frame;
     s->rows = f->rows;
@@ -99,13 +105,14 @@ int pl_sensor_open(struct pl_sensor *s, const char *path,
     for (size_t i = 0; i < f->rows * f->cols; i++)
         s->raw[i] = (float)f->cells[i];
     sns_place_init(&pl);
-    if (place_path && access(place_path, R_OK) == 0) {
-        if ((rc = sns_place_load(place_path, &pl, e)) != 0)
-            goto out;
-    } else if (!f->layout && isfinite(centre_v_m)) {
+    int sidecar = place_path && access(place_path, R_OK) == 0;
+    if (sidecar && (rc = sns_place_load(place_path, &pl, e)) != 0)
+        goto out;
+    cli_place_apply(&opt->place, &pl); /* the options over the sidecar */
+    if (!sidecar && !opt->place.file && isnan(opt->place.v0_m) &&
+        !f->layout && isfinite(centre_v_m))
         pl.v0_m = sns_place_centre_v0_m(f, pl.up, centre_v_m, centre_v_m,
                                         HUGE_VAL);
-    }
     rc = cmp_place_frame(&pl, f, &s->placed, e);
 out:
     sns_close(src);
@@ -177,11 +184,11 @@ int pl_sensor_compare(struct fmt_archive *ar, const struct pl_sensor *s,
     /* no registration (reg NULL): the frame stays where the layout puts it */
     if ((rc = cmp_compare(back, n_back, &s->placed, &cr, NULL, &m, e)))
         return rc;
-    cmp_metric_rec_fill(&m, s->placed.calibrated, s->frame, 1, s->rec.label,
-                        roi, &rec);
+    cmp_metric_rec_fill(&m, s->placed.calibrated, s->frame, s->pad,
+                        s->rec.label, roi, &rec);
     /* as seat-compare writes it: a series of this one frame */
     struct cmp_series ser;
-    cmp_series_init(&ser, s->path, 1);
+    cmp_series_init(&ser, s->path, s->pad);
     memcpy(rec.sensor, ser.sum.sensor, sizeof rec.sensor);
     rec.time_s = s->rec.time_s;
     cmp_series_add(&ser, &rec);

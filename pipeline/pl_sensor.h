@@ -6,6 +6,7 @@
 #define SEAT_PL_SENSOR_H
 
 #include "archive.h"
+#include "cli_sensor.h"
 #include "compare.h"
 #include "err.h"
 #include "pl_case.h"
@@ -14,6 +15,7 @@
 struct pl_sensor {
     char path[1024];
     long frame;              /* frame number as the file gives it */
+    int pad;                 /* its pad (1-based) */
     size_t index;            /* its position */
     size_t n_frames;
     struct cmp_frame placed; /* cells on the backrest */
@@ -26,14 +28,18 @@ struct pl_sensor {
 };
 
 /* Open path (a discrete mat with layout_path, or any format sensor.h
- * recognises), and take the frame with the largest total reading (the
- * moment the occupant leans back hardest; ties: the first).  place_path
- * (may be NULL or absent) is a placement sidecar (sns_place_load); without
- * one, a gridded mat is centred on the mid-line and, unless centre_v_m is
- * NaN, on the height centre_v_m (seat-compare's default placement). */
+ * recognises, read with the options of opt), and take the frame of opt's
+ * --frames and --pad (default: all, pad 1) with the largest total reading
+ * (the moment the occupant leans back hardest; ties: the first).
+ * place_path (may be NULL or absent) is a placement sidecar
+ * (sns_place_load), opt's placement options over it; with neither
+ * sidecar nor --place nor --v0, a gridded mat is centred on the mid-line
+ * and, unless centre_v_m is NaN, on the height centre_v_m (seat-compare's
+ * default placement). */
 int pl_sensor_open(struct pl_sensor *s, const char *path,
                    const char *layout_path, const char *place_path,
-                   double centre_v_m, struct err *e);
+                   double centre_v_m, const struct cli_sensor *opt,
+                   struct err *e);
 void pl_sensor_free(struct pl_sensor *s);
 
 /* The frame into /sensor only. */

@@ -69,7 +69,8 @@ static const char *option_name(int c)
         {CLI_OPT_PITCH, "--pitch"}, {CLI_OPT_UNITS, "--units"},
         {CLI_OPT_SKIP, "--skip"}, {CLI_OPT_LABEL, "--label-field"},
         {CLI_OPT_TARE, "--tare"}, {CLI_OPT_NEG, "--allow-negative"},
-        {CLI_OPT_PAD, "--pad"}, {CLI_OPT_PLACE, "--place"},
+        {CLI_OPT_PAD, "--pad"}, {CLI_OPT_FRAMES, "--frames"},
+        {CLI_OPT_PLACE, "--place"},
         {CLI_OPT_U0, "--u0"}, {CLI_OPT_V0, "--v0"}, {CLI_OPT_UP, "--up"},
         {CLI_OPT_MIRROR, "--mirror"}, {CLI_OPT_CAL, "--calibration"},
     };

@@ -56,8 +56,9 @@ enum cli_sensor_opt {
     case CLI_OPT_NEG: case CLI_OPT_PAD: case CLI_OPT_FRAMES:                \
     CLI_PLACE_CASES
 
-/* Options to hand on to another program (seat-pipeline's stage
- * commands): every option given but --sensor, --frames and --roi. */
+/* argv/argc: the options given but --sensor and --roi, as "--NAME"
+ * [VALUE] in order, to hand on (seat-pipeline's stage commands, its sweep
+ * key). */
 #define CLI_SENSOR_MAX_ARGS 64
 
 struct cli_sensor {
