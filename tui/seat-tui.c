@@ -13,13 +13,14 @@
 
 #include "seg_load.h"
 #include "cli.h"
+#include "cli_sensor.h"
 #include "material_data.h"
 #include "tui.h"
 #include "tui_term.h"
 #include "ws_seat_data.h"
 
 static const char usage[] =
-    "usage: seat-tui [CASE OPTIONS] [--sensor FILE [--frame N]] [--roi V0:V1[,U0:U1]]\n"
+    "usage: seat-tui [CASE OPTIONS] [--sensor FILE [--frame N]] [SENSOR OPTIONS]\n"
     "       seat-tui -i ARCHIVE.h5 [CASE OPTIONS] [--frame N] ...\n"
     "       seat-tui --dump [--size COLSxROWS] [CASE OPTIONS] ...\n"
     "       seat-tui --bench N [--size COLSxROWS] [CASE OPTIONS] ...\n"
@@ -42,21 +43,26 @@ static const char usage[] =
     "  --seat-material FILE, --body-material FILE\n"
     "                      E(P) materials files (default datasets/materials/\n"
     "                      paper-cushion.csv and paper-tissue.csv)\n"
-    "Sensor:\n"
-    "  --sensor FILE       recorded frames (Tekscan, XSENSOR, discrete, matrix,\n"
+    "Sensor (the options of seat-compare):\n"
+    "  -s, --sensor FILE   recorded frames (Tekscan, XSENSOR, discrete, matrix,\n"
     "                      or the /sensor frames of an archive)\n"
     "  -i, --input ARCHIVE.h5  the recorded frames an archive holds (/sensor,\n"
     "                      e.g. results/paper.h5); as --sensor ARCHIVE.h5\n"
-    "  --layout FILE       sensor layout of a discrete mat (default\n"
-    "                      datasets/sensors/sensomative-backrest.csv when needed)\n"
+    "  -l, --layout NAME|FILE  sensor layout of a discrete mat (NAME:\n"
+    "                      datasets/sensors/NAME.csv; default\n"
+    "                      sensomative-backrest when needed)\n"
     "  --place FILE        where the mat lies on the backrest (sidecar table:\n"
     "                      u0_m,v0_m,up,mirror,Pa_per_count); default: a grid\n"
     "                      mat centred on the mid-line and on the ROI's height\n"
-    "  --format NAME       tekscan, xsensor, discrete, matrix or archive\n"
-    "                      (default: guess)\n"
+    "  --u0 M, --v0 M, --up EDGE, --mirror, --calibration PA_PER_COUNT\n"
+    "                      over the sidecar, as in seat-compare\n"
+    "  --format F, --pitch DU[:DV], --units U, --skip N, --label-field N,\n"
+    "  --tare first|min|VALUE, --allow-negative  how to read it (seat-frames)\n"
+    "  --frames A[:B]      only the frames numbered A to B are shown\n"
     "  --frame N           first frame shown, as the file numbers it\n"
     "  --pad N             pad of a multi-pad file (XSENSOR insoles; default 1)\n"
-    "  --roi V0:V1[,U0:U1] region of interest, m (default 0.08:0.2, the lumbar band)\n"
+    "  -r, --roi V0:V1[,U0:U1] region of interest, m (default 0:0.5, the\n"
+    "                      backrest; the paper's lumbar band is 0.08:0.2)\n"
     "  --fit FILE          seat-fit's results for the recording: the fitted\n"
     "                      lean of each frame shown beside the model's\n"
     "Screen:\n"
@@ -79,8 +85,7 @@ static const char usage[] =
 enum {
     OPT_POSTURE = 256, OPT_RECLINE, OPT_BODY, OPT_STATURE, OPT_MASS,
     OPT_WAIST, OPT_CHEST, OPT_TILT, OPT_FRICTION, OPT_SEAT, OPT_SEAT_MAT,
-    OPT_BODY_MAT, OPT_SENSOR, OPT_LAYOUT, OPT_PLACE, OPT_FORMAT, OPT_FRAME,
-    OPT_PAD, OPT_ROI, OPT_SCALE, OPT_DUMP, OPT_SIZE, OPT_BENCH, OPT_VERSION,
+    OPT_BODY_MAT, OPT_FRAME, OPT_SCALE, OPT_DUMP, OPT_SIZE, OPT_BENCH, OPT_VERSION,
     OPT_FIT, OPT_MODEL,
 };
 
@@ -89,7 +94,7 @@ struct opts {
     double recline_deg, tilt, friction;
     double stature_m, mass_kg, waist_m, chest_m; /* NaN: from the body */
     struct tui_sensor_opts sensor;
-    const char *roi;
+    struct cli_sensor sn;
     const char *fit;
     double scale_kPa;
     int dump;
@@ -126,14 +131,9 @@ static void parse(int argc, char **argv, struct opts *o)
         {"model", required_argument, NULL, OPT_MODEL},
         {"seat-material", required_argument, NULL, OPT_SEAT_MAT},
         {"body-material", required_argument, NULL, OPT_BODY_MAT},
-        {"sensor", required_argument, NULL, OPT_SENSOR},
+        CLI_SENSOR_LONGOPTS,
         {"input", required_argument, NULL, 'i'},
-        {"layout", required_argument, NULL, OPT_LAYOUT},
-        {"place", required_argument, NULL, OPT_PLACE},
-        {"format", required_argument, NULL, OPT_FORMAT},
         {"frame", required_argument, NULL, OPT_FRAME},
-        {"pad", required_argument, NULL, OPT_PAD},
-        {"roi", required_argument, NULL, OPT_ROI},
         {"fit", required_argument, NULL, OPT_FIT},
         {"scale-kPa", required_argument, NULL, OPT_SCALE},
         {"dump", no_argument, NULL, OPT_DUMP},
@@ -145,7 +145,7 @@ static void parse(int argc, char **argv, struct opts *o)
     };
     int c, size_given = 0;
     const char *archive = NULL;
-    while ((c = getopt_long(argc, argv, ":hVi:", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":hVi:s:l:r:", longopts, NULL)) != -1) {
         switch (c) {
         case OPT_POSTURE: o->posture = optarg; break;
         case OPT_RECLINE: o->recline_deg = cli_opt_double(optarg, "--recline", 90, 180); break;
@@ -165,14 +165,9 @@ static void parse(int argc, char **argv, struct opts *o)
             break;
         case OPT_SEAT_MAT: o->seat_mat = optarg; break;
         case OPT_BODY_MAT: o->body_mat = optarg; break;
-        case OPT_SENSOR: o->sensor.path = optarg; break;
+        CLI_SENSOR_CASES: cli_sensor_option(&o->sn, c, optarg); break;
         case 'i': archive = optarg; break;
-        case OPT_LAYOUT: o->sensor.layout = optarg; break;
-        case OPT_PLACE: o->sensor.place = optarg; break;
-        case OPT_FORMAT: o->sensor.format = optarg; break;
         case OPT_FRAME: o->sensor.frame = cli_opt_long(optarg, "--frame", 0, 1000000000L); break;
-        case OPT_PAD: o->sensor.pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
-        case OPT_ROI: o->roi = optarg; break;
         case OPT_FIT: o->fit = optarg; break;
         case OPT_SCALE: o->scale_kPa = cli_opt_double(optarg, "--scale-kPa", 1e-6, 1e6); break;
         case OPT_DUMP: o->dump = 1; break;
@@ -185,6 +180,9 @@ static void parse(int argc, char **argv, struct opts *o)
         }
     }
     cli_no_arguments(argc, argv);
+    cli_sensor_finish(&o->sn, 1, NULL);
+    o->sensor.path = o->sn.n_path ? o->sn.path[0] : NULL;
+    o->sensor.sn = &o->sn;
     if (archive && o->sensor.path)
         cli_usage_error("-i ARCHIVE and --sensor FILE exclude each other");
     if (archive && access(archive, F_OK) != 0) {
@@ -290,8 +288,8 @@ int main(int argc, char **argv)
     static struct tui t;
     struct opts o = {
         "normal", "paper", NULL, NULL, NULL, 135, 0.5, 0.3,
-        NAN, NAN, NAN, NAN, {NULL, NULL, NULL, NULL, 0, 0, 0, 0, 0}, NULL, NULL,
-        NAN, 0, 0, 100, 40,
+        NAN, NAN, NAN, NAN, {NULL, NULL, 0, 0, 0, 0}, {0}, NULL,
+        NAN, 0, 0, 100, 40, NULL,
     };
     struct err e = ERR_INIT;
     char layout[4096];
@@ -300,13 +298,13 @@ int main(int argc, char **argv)
     setlocale(LC_ALL, "");
     setlocale(LC_NUMERIC, "C");
     cli_init(argv[0]);
+    cli_sensor_init(&o.sn);
     parse(argc, argv, &o);
 
     tui_init(&t);
     t.argc = argc;
     t.argv = argv;
-    if (o.roi && cmp_roi_parse(o.roi, &t.roi) != 0)
-        cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 (m)", o.roi);
+    t.roi = o.sn.roi;
     t.pmax_kPa = o.scale_kPa;
     if ((rc = load_model(&o, &sm, &seat, &whole, &t.model, &e)) != 0)
         return cli_report(&e);
@@ -334,6 +332,7 @@ int main(int argc, char **argv)
     else
         rc = tui_term_run(&t, &e);
     tui_fini(&t);
+    cli_sensor_free(&o.sn);
     if (rc > 128) {
         tui_term_reraise(rc);
         return rc;

@@ -5,11 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_sensor.h"
 #include "tui.h"
 
-/* The paper's lumbar band, section 3 (0.08-0.2 m of backrest height). */
-#define TUI_ROI_V0_M 0.08
-#define TUI_ROI_V1_M 0.2
 #define TUI_RECLINE_MIN_DEG 90.0
 #define TUI_RECLINE_MAX_DEG 180.0
 #define TUI_FRICTION_MAX 2.0 /* seat-segment's range for u */
@@ -17,10 +15,7 @@
 void tui_init(struct tui *t)
 {
     memset(t, 0, sizeof *t);
-    t->roi.v0_m = TUI_ROI_V0_M;
-    t->roi.v1_m = TUI_ROI_V1_M;
-    t->roi.u0_m = -INFINITY;
-    t->roi.u1_m = INFINITY;
+    cmp_roi_parse(CLI_ROI_DEFAULT, &t->roi); /* every program's default */
     t->pmax_kPa = NAN;
     t->screen = SCR_MAIN;
     t->sim.ok = 0;
@@ -84,9 +79,9 @@ static int goto_frame(struct tui *t, long index)
                    t->sensor.path ? t->sensor.msg : " (--sensor FILE)");
         return 0;
     }
-    if (index < 0 || index >= t->sensor.n_frames) {
-        tui_status(t, 0, "%s frame of %ld", index < 0 ? "first" : "last",
-                   t->sensor.n_frames);
+    if (index < t->sensor.first || index > t->sensor.last) {
+        tui_status(t, 0, "%s frame of %ld", index < t->sensor.first
+                   ? "first" : "last", t->sensor.last - t->sensor.first + 1);
         return 0;
     }
     if (tui_sensor_goto(&t->sensor, index, &e) != 0) {
@@ -100,9 +95,9 @@ static int goto_frame(struct tui *t, long index)
  * goto_frame says so. */
 static long clamp_index(const struct tui *t, long index)
 {
-    long last = t->sensor.n_frames - 1;
-    if (index < 0)
-        return t->sensor.index == 0 ? -1 : 0;
+    long first = t->sensor.first, last = t->sensor.last;
+    if (index < first)
+        return t->sensor.index == first ? first - 1 : first;
     if (index > last)
         return t->sensor.index == last ? last + 1 : last;
     return index;
@@ -111,7 +106,7 @@ static long clamp_index(const struct tui *t, long index)
 int tui_play_step(struct tui *t)
 {
     double before = t->sensor.time_s;
-    if (!t->sensor.ok || t->sensor.index + 1 >= t->sensor.n_frames) {
+    if (!t->sensor.ok || t->sensor.index + 1 > t->sensor.last) {
         t->playing = 0;
         tui_status(t, 0, "end of the recording: frame %ld, paused",
                    t->sensor.number);

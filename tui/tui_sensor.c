@@ -89,12 +89,8 @@ int tui_sensor_goto(struct tui_sensor *s, long index, struct err *e)
 static int try_open(struct tui_sensor *s, const struct tui_sensor_opts *o,
                     const char *layout, struct err *e)
 {
-    struct sns_options so;
+    struct sns_options so = o->sn->so;
     int rc;
-    sns_options_init(&so);
-    if (o->format && sns_format_parse(o->format, &so.format) != 0)
-        return err_set(e, ERR_USAGE, "--format: unknown format '%s'",
-                       o->format);
     if (layout) {
         if ((rc = sns_layout_load(layout, &s->layout, e)) != 0)
             return rc;
@@ -117,6 +113,21 @@ static int centre_on_roi(struct tui_sensor *s, const struct tui_sensor_opts *o,
     return 0;
 }
 
+/* The positions of the first and last frame --frames selects. */
+static void select_range(struct tui_sensor *s, const struct cli_sensor *sn)
+{
+    s->first = 0;
+    s->last = s->n_frames - 1;
+    while (s->first < s->last &&
+           !cli_sensor_frame_wanted(sn, sns_frame_number(s->src,
+                                                         (size_t)s->first)))
+        s->first++;
+    while (s->last > s->first &&
+           !cli_sensor_frame_wanted(sn, sns_frame_number(s->src,
+                                                         (size_t)s->last)))
+        s->last--;
+}
+
 static void release(struct tui_sensor *s)
 {
     sns_close(s->src);
@@ -135,8 +146,9 @@ void tui_sensor_open(struct tui_sensor *s, const struct tui_sensor_opts *o,
     s->path = o->path;
     if (!o->path)
         return;
-    int rc = try_open(s, o, o->layout, &e);
-    if (rc != 0 && !o->layout && default_layout &&
+    const struct cli_sensor *sn = o->sn;
+    int rc = try_open(s, o, sn->layout_path, &e);
+    if (rc != 0 && !sn->layout_path && default_layout &&
         access(default_layout, R_OK) == 0) {
         /* a discrete log needs a layout: retry with the shipped one */
         struct err e2 = ERR_INIT;
@@ -144,21 +156,24 @@ void tui_sensor_open(struct tui_sensor *s, const struct tui_sensor_opts *o,
         if (try_open(s, o, default_layout, &e2) == 0)
             rc = 0;
     }
-    if (rc == 0 && o->place)
-        rc = sns_place_load(o->place, &s->place, &e);
+    if (rc == 0 && sn->place.file)
+        rc = sns_place_load(sn->place.file, &s->place, &e);
     if (rc == 0) {
+        cli_place_overlay(&sn->place, &s->place);
         s->n_frames = (long)sns_n_frames(s->src);
         s->n_pads = sns_n_pads(s->src);
-        s->pad = o->pad > 0 ? o->pad : 1;
-        if (s->pad > s->n_pads && s->n_pads > 0)
-            rc = err_set(&e, ERR_USAGE, "%s: no pad %d (the file has %d)",
-                         o->path, s->pad, s->n_pads);
-        long index = 0;
-        if (rc == 0 && !o->place)
+        s->pad = sn->pad > 0 ? sn->pad : 1;
+        rc = cli_sensor_check(sn, s->src, o->path, &e);
+        select_range(s, sn);
+        long index = s->first;
+        if (rc == 0 && !sn->place.file && isnan(sn->place.v0_m))
             rc = centre_on_roi(s, o, &e);
         if (rc == 0 && o->frame > 0 && (index = sns_find(s->src, o->frame)) < 0)
             rc = err_set(&e, ERR_USAGE, "%s: no frame numbered %ld",
                          o->path, o->frame);
+        if (rc == 0 && o->frame > 0 && (index < s->first || index > s->last))
+            rc = err_set(&e, ERR_USAGE, "--frame %ld is outside --frames "
+                         "%ld:%ld", o->frame, sn->first, sn->last);
         if (rc == 0 && s->n_frames == 0)
             rc = err_set(&e, ERR_DATA, "%s: no frames", o->path);
         if (rc == 0)

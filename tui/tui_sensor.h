@@ -11,18 +11,17 @@
 
 #include <stddef.h>
 
+#include "cli_sensor.h"
 #include "compare.h"
 #include "err.h"
 #include "seat.h"
 #include "sensor.h"
 
 struct tui_sensor_opts {
-    const char *path;     /* --sensor */
-    const char *layout;   /* --layout (discrete mats) */
-    const char *place;    /* --place sidecar */
-    const char *format;   /* --format name, NULL: recognise */
+    const char *path;     /* --sensor, or -i's archive */
+    const struct cli_sensor *sn; /* the sensor options: reader, --layout,
+                                    placement, --pad (0: 1), --frames */
     long frame;           /* --frame: number as the file numbers it; 0 first */
-    int pad;              /* --pad: 1-based pad of a multi-pad file; 0 = 1 */
     /* without --place, a grid mat is centred on the ROI's mid-height (the
      * ROI clipped to 0..backrest_h_m), as seat-compare places it */
     double roi_v0_m, roi_v1_m, backrest_h_m;
@@ -37,6 +36,8 @@ struct tui_sensor {
     struct sns_layout *layout;
     struct sns_place place;
     long n_frames;
+    long first, last;     /* the positions --frames selects (all: 0 and
+                             n_frames - 1) */
     long index;           /* 0-based position of the current frame */
     long number;          /* the frame's number as the file gives it */
     double time_s;        /* the frame's time, s (NaN: the file has none) */

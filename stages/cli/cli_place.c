@@ -39,6 +39,11 @@ void cli_place_apply(const struct cli_place *p, struct sns_place *pl)
     struct err e = ERR_INIT;
     if (p->file && sns_place_load(p->file, pl, &e) != 0)
         exit(cli_report(&e));
+    cli_place_overlay(p, pl);
+}
+
+void cli_place_overlay(const struct cli_place *p, struct sns_place *pl)
+{
     if (!isnan(p->u0_m))
         pl->u0_m = p->u0_m;
     if (!isnan(p->v0_m))

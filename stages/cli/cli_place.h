@@ -40,7 +40,11 @@ void cli_place_init(struct cli_place *p);
 void cli_place_option(struct cli_place *p, int c, const char *arg);
 
 /* Load the sidecar into *pl (a bad one: its message, exit 65/66), then put
- * the options over it. */
+ * the options over it (cli_place_overlay). */
 void cli_place_apply(const struct cli_place *p, struct sns_place *pl);
+
+/* Put the options but --place over *pl (a caller that loads the sidecar
+ * itself, e.g. to show its error on the screen). */
+void cli_place_overlay(const struct cli_place *p, struct sns_place *pl);
 
 #endif

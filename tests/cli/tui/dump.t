@@ -2,9 +2,9 @@
 # panel, the region of interest outlined at its heights, and a map that
 # follows the recline.
 cols=100
-seat-tui --dump --recline 120 > s120 || { echo "dump failed"; exit 1; }
-seat-tui --dump --recline 150 > s150 || exit 1
-seat-tui --dump --recline 150 --size 120x30 > s150w || exit 1
+seat-tui --dump --roi 0.08:0.2 --recline 120 > s120 || { echo "dump failed"; exit 1; }
+seat-tui --dump --roi 0.08:0.2 --recline 150 > s150 || exit 1
+seat-tui --dump --roi 0.08:0.2 --recline 150 --size 120x30 > s150w || exit 1
 [ "$(wc -l < s120)" = 40 ] || { echo "not 40 rows"; exit 1; }
 [ "$(awk '{ if (length($0) > m) m = length($0) } END { print m }' s120)" -le $cols ] ||
     { echo "wider than $cols"; exit 1; }

@@ -10,7 +10,7 @@
 W="$SEAT_DATASETS/recordings/sensomative_wheelchair/data/csv_files"
 [ -r "$W/user1_s1.csv" ] || { echo "no recording at $W"; exit 1; }
 
-start TERM=tmux-256color NO_COLOR=1 seat-tui --sensor "$W/user1_s1.csv"
+start TERM=tmux-256color NO_COLOR=1 seat-tui --roi 0.08:0.2 --sensor "$W/user1_s1.csv"
 wait_for 'sensor frame 1 \(1/3089\)'
 keys g 1 2 3 Enter
 wait_for 'sensor frame 123 \(123/3089\)'

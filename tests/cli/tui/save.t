@@ -2,7 +2,7 @@
 # Esc cancels.
 . "$CASE_DIR/tmux.inc"
 
-start TERM=tmux-256color seat-tui --recline 140
+start TERM=tmux-256color seat-tui --roi 0.08:0.2 --recline 140
 wait_for 'load on the backrest'
 keys s
 wait_for 'save to'
@@ -42,7 +42,7 @@ ended
 # with a sensor frame shown, a metric record names the frame
 sensor="$SEAT_DATASETS/recordings/sensomative_wheelchair/data/csv_files/user1_s1.csv"
 if [ -r "$sensor" ]; then
-    start TERM=tmux-256color seat-tui --sensor "$sensor" --frame 7
+    start TERM=tmux-256color seat-tui --roi 0.08:0.2 --sensor "$sensor" --frame 7
     wait_for 'sensor frame 7 '
     keys s
     wait_for 'save to'
