@@ -277,7 +277,7 @@ void pl_opts_parse(int argc, char **argv, int is_paper, struct pl_opts *o)
     cli_sensor_init(&o->sn);
     o->cell_mm = PL_DEFAULT_CELL_MM;
     o->progress = -1;
-    while ((c = getopt_long(argc, argv, ":i:o:j:s:l:r:nqhV", longopts, &idx)) != -1) {
+    while ((c = getopt_long(argc, argv, ":i:o:j:s:l:r:f:nqhV", longopts, &idx)) != -1) {
         switch (c) {
         case 'i': o->in_path = optarg; break;
         case 'o': o->out_path = optarg; break;

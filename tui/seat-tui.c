@@ -145,7 +145,7 @@ static void parse(int argc, char **argv, struct opts *o)
     };
     int c, size_given = 0;
     const char *archive = NULL;
-    while ((c = getopt_long(argc, argv, ":hVi:s:l:r:", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":hVi:s:l:r:f:", longopts, NULL)) != -1) {
         switch (c) {
         case OPT_POSTURE: o->posture = optarg; break;
         case OPT_RECLINE: o->recline_deg = cli_opt_double(optarg, "--recline", 90, 180); break;

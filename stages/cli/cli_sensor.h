@@ -5,7 +5,7 @@
  *   -s, --sensor FILE         the recording
  *   -l, --layout NAME|FILE    a discrete mat's layout: NAME is
  *                             DATASETS/sensors/NAME.csv
- *       --format F, --pitch DU[:DV], --units U, --skip N, --label-field N,
+ *   -f, --format F, --pitch DU[:DV], --units U, --skip N, --label-field N,
  *       --tare first|min|VALUE, --allow-negative   how to read it
  *                             (formats/sensor_option.c)
  *       --place FILE, --u0 M, --v0 M, --up EDGE, --mirror,
@@ -13,7 +13,7 @@
  *       --pad N               pad N of a multi-pad file, 1..64
  *       --frames A[:B]        the frames numbered A to B
  *   -r, --roi V0:V1[,U0:U1]   region of interest, m (default CLI_ROI_DEFAULT)
- * Use: CLI_SENSOR_LONGOPTS in the getopt_long table, "s:l:r:" in the
+ * Use: CLI_SENSOR_LONGOPTS in the getopt_long table, "s:l:r:f:" in the
  * optstring, CLI_SENSOR_CASES in the switch calling cli_sensor_option, then
  * cli_sensor_finish.  A bad value is a usage error (exit 64). */
 #ifndef SEAT_CLI_SENSOR_H
@@ -30,7 +30,7 @@
 
 enum cli_sensor_opt {
     CLI_OPT_SENSOR = 's', CLI_OPT_LAYOUT = 'l', CLI_OPT_ROI = 'r',
-    CLI_OPT_FORMAT = 1100, CLI_OPT_PITCH, CLI_OPT_UNITS, CLI_OPT_SKIP,
+    CLI_OPT_FORMAT = 'f', CLI_OPT_PITCH = 1100, CLI_OPT_UNITS, CLI_OPT_SKIP,
     CLI_OPT_LABEL, CLI_OPT_TARE, CLI_OPT_NEG, CLI_OPT_PAD, CLI_OPT_FRAMES
 };
 

@@ -194,7 +194,7 @@ static void parse(int argc, char **argv, struct opts *o)
     };
     struct cli_sensor *sn = &o->sn;
     int c;
-    while ((c = getopt_long(argc, argv, ":s:l:r:i:o:hV", lo, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":s:l:r:f:i:o:hV", lo, NULL)) != -1) {
         switch (c) {
         CLI_SENSOR_CASES: cli_sensor_option(sn, c, optarg); break;
         case O_LIST: sensor_list(o, optarg); break;

@@ -191,7 +191,7 @@ static void parse(int argc, char **argv, struct opts *o)
     };
     struct cli_sensor *sn = &o->sn;
     int li = 0, c;
-    while ((c = getopt_long(argc, argv, ":s:l:r:o:hV", lo, &li)) != -1) {
+    while ((c = getopt_long(argc, argv, ":s:l:r:f:o:hV", lo, &li)) != -1) {
         switch (c) {
         CLI_SENSOR_CASES: cli_sensor_option(sn, c, optarg); break;
         case O_FIT: fit_list(optarg, &o->sp); break;

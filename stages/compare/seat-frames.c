@@ -21,7 +21,7 @@ static const char usage[] =
     "pad: what the reader found, beside the vendor's own figures.\n"
     "\n"
     "  -s, --sensor FILE    the export (or FILE, the operand)\n"
-    "      --format F       tekscan, xsensor, discrete, matrix, json (PoPu)\n"
+    "  -f, --format F       tekscan, xsensor, discrete, matrix, json (PoPu)\n"
     "                       or pliance (novel .asc)\n"
     "                       (default: recognised from the content; discrete\n"
     "                       when a layout is given and the file is neither\n"
@@ -81,7 +81,7 @@ static void parse(int argc, char **argv, struct opts *o)
         {NULL, 0, NULL, 0},
     };
     int c;
-    while ((c = getopt_long(argc, argv, ":s:l:r:ao:hV", lo, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":s:l:r:f:ao:hV", lo, NULL)) != -1) {
         switch (c) {
         CLI_SENSOR_CASES: cli_sensor_option(&o->sn, c, optarg); break;
         case 'a': o->ascii = 1; break;
