@@ -3,6 +3,7 @@
 
 #include <dirent.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -145,7 +146,7 @@ static _Noreturn void unknown_layout(const char *name, const char *dir)
                                     len ? ", " : "", list[i]);
         free(list[i]);
     }
-    cli_usage_error("--layout: '%s' is not a file nor a layout name (%s)",
+    cli_usage_error("--layout: '%s' is neither a file nor a layout name (%s)",
                     name, n ? names : "none found");
 }
 
@@ -181,6 +182,13 @@ int cli_sensor_load_layout(struct cli_sensor *s, struct sns_layout **lay,
     int rc = sns_layout_load(s->layout_path, lay, e);
     s->so.layout = rc == 0 ? *lay : NULL;
     return rc;
+}
+
+void cli_sensor_placement(const struct cli_sensor *s, struct sns_place *pl)
+{
+    sns_place_init(pl);
+    pl->v0_m = NAN;
+    cli_place_apply(&s->place, pl);
 }
 
 int cli_sensor_frame_wanted(const struct cli_sensor *s, long num)

@@ -102,6 +102,11 @@ void cli_roi_parse(const char *arg, struct cmp_roi *roi);
 int cli_sensor_load_layout(struct cli_sensor *s, struct sns_layout **lay,
                            struct err *e);
 
+/* The placement the options give: the sidecar (a bad one: its message,
+ * exit 65/66) and the options over it; v0_m NaN when neither gives it, for
+ * the caller to centre a grid mat on the ROI (sns_place_centre_v0_m). */
+void cli_sensor_placement(const struct cli_sensor *s, struct sns_place *pl);
+
 /* True if the frame numbered num is in --frames. */
 int cli_sensor_frame_wanted(const struct cli_sensor *s, long num);
 

@@ -240,9 +240,7 @@ static void parse(int argc, char **argv, struct opts *o)
     o->roi = sn->roi;
     o->roi_text = sn->roi_text;
     o->pad = sn->pad;
-    sns_place_init(&o->pl);
-    o->pl.v0_m = NAN; /* not given: see centre_on_roi */
-    cli_place_apply(&sn->place, &o->pl); /* options win over the sidecar */
+    cli_sensor_placement(sn, &o->pl); /* v0 not given: see centre_on_roi */
 }
 
 /* The frames to compare: one placed frame per (selected frame, pad), read

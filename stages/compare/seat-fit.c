@@ -227,9 +227,7 @@ static void parse(int argc, char **argv, struct opts *o)
     o->roi = sn->roi;
     o->roi_text = sn->roi_text;
     o->pad = sn->pad;
-    sns_place_init(&o->pl);
-    o->pl.v0_m = NAN; /* not given: centred on the ROI, as seat-compare */
-    cli_place_apply(&sn->place, &o->pl); /* options win over the sidecar */
+    cli_sensor_placement(sn, &o->pl); /* v0 not given: centred on the ROI */
 }
 
 /* The model: datasets, the base case from the case options, its seat and

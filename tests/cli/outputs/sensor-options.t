@@ -28,7 +28,7 @@ table="--roi|0.2:0.1|--roi: '0.2:0.1' $roi
 --pitch|0.01:x|--pitch: '0.01:x' is not DU_M or DU_M:DV_M, metres from 1e-6 to 10
 --units|bogus|--units: 'bogus' is not raw, Pa, kPa or mmHg
 --format|bogus|--format: 'bogus' is not tekscan, xsensor, discrete, matrix, json, pliance or auto
---layout|no-such-mat|--layout: 'no-such-mat' is not a file nor a layout name ($names)
+--layout|no-such-mat|--layout: 'no-such-mat' is neither a file nor a layout name ($names)
 --pad|0|--pad: 0 is outside [1, 64]
 --pad|65|--pad: 65 is outside [1, 64]
 --frames|3:1|--frames: '3:1' is not A or A:B with A <= B
