@@ -14,13 +14,14 @@
 #include "seg_load.h"
 #include "case_opts.h"
 #include "cli.h"
+#include "cli_sensor.h"
 #include "material_data.h"
 #include "tui.h"
 #include "tui_term.h"
 #include "ws_seat_data.h"
 
 static const char usage_head[] =
-    "usage: seat-tui [CASE OPTIONS] [--sensor FILE [--frame N]] [--roi V0:V1[,U0:U1]]\n"
+    "usage: seat-tui [CASE OPTIONS] [--sensor FILE [--frame N]] [SENSOR OPTIONS]\n"
     "       seat-tui -i ARCHIVE.h5 [CASE OPTIONS] [--frame N] ...\n"
     "       seat-tui --dump [--size COLSxROWS] [CASE OPTIONS] ...\n"
     "       seat-tui --bench N [--size COLSxROWS] [CASE OPTIONS] ...\n"
@@ -34,21 +35,26 @@ static const char usage_tail[] =
     "  --seat-material FILE, --body-material FILE\n"
     "                      E(P) materials files (default datasets/materials/\n"
     "                      paper-cushion.csv and paper-tissue.csv)\n"
-    "Sensor:\n"
-    "  --sensor FILE       recorded frames (Tekscan, XSENSOR, discrete, matrix,\n"
+    "Sensor (the options of seat-compare):\n"
+    "  -s, --sensor FILE   recorded frames (Tekscan, XSENSOR, discrete, matrix,\n"
     "                      or the /sensor frames of an archive)\n"
     "  -i, --input ARCHIVE.h5  the recorded frames an archive holds (/sensor,\n"
     "                      e.g. results/paper.h5); as --sensor ARCHIVE.h5\n"
-    "  --layout FILE       sensor layout of a discrete mat (default\n"
-    "                      datasets/sensors/sensomative-backrest.csv when needed)\n"
+    "  -l, --layout NAME|FILE  sensor layout of a discrete mat (NAME:\n"
+    "                      datasets/sensors/NAME.csv; default\n"
+    "                      sensomative-backrest when needed)\n"
     "  --place FILE        where the mat lies on the backrest (sidecar table:\n"
     "                      u0_m,v0_m,up,mirror,Pa_per_count); default: a grid\n"
     "                      mat centred on the mid-line and on the ROI's height\n"
-    "  --format NAME       tekscan, xsensor, discrete, matrix or archive\n"
-    "                      (default: guess)\n"
+    "  --u0 M, --v0 M, --up EDGE, --mirror, --calibration PA_PER_COUNT\n"
+    "                      over the sidecar, as in seat-compare\n"
+    "  --format F, --pitch DU[:DV], --units U, --skip N, --label-field N,\n"
+    "  --tare first|min|VALUE, --allow-negative  how to read it (seat-frames)\n"
+    "  --frames A[:B]      only the frames numbered A to B are shown\n"
     "  --frame N           first frame shown, as the file numbers it\n"
     "  --pad N             pad of a multi-pad file (XSENSOR insoles; default 1)\n"
-    "  --roi V0:V1[,U0:U1] region of interest, m (default 0.08:0.2, the lumbar band)\n"
+    "  -r, --roi V0:V1[,U0:U1] region of interest, m (default 0:0.5, the\n"
+    "                      backrest; the paper's lumbar band is 0.08:0.2)\n"
     "  --fit FILE          seat-fit's results for the recording: the fitted\n"
     "                      lean of each frame shown beside the model's\n"
     "Screen:\n"
@@ -69,9 +75,8 @@ static const char usage_tail[] =
     "? help, q quit.  NO_COLOR or TERM=vt100 draws the maps with characters.\n";
 
 enum {
-    OPT_SEAT_MAT = 256, OPT_BODY_MAT, OPT_SENSOR, OPT_LAYOUT, OPT_PLACE,
-    OPT_FORMAT, OPT_FRAME, OPT_PAD, OPT_ROI, OPT_SCALE, OPT_DUMP, OPT_SIZE, OPT_BENCH, OPT_VERSION,
-    OPT_FIT,
+    OPT_SEAT_MAT = 256, OPT_BODY_MAT, OPT_FRAME, OPT_SCALE, OPT_DUMP,
+    OPT_SIZE, OPT_BENCH, OPT_VERSION, OPT_FIT,
 };
 
 struct opts {
@@ -79,7 +84,7 @@ struct opts {
     const char *seat;       /* the case's seat unless the model's own */
     const char *seat_mat, *body_mat;
     struct tui_sensor_opts sensor;
-    const char *roi;
+    struct cli_sensor sn;
     const char *fit;
     double scale_kPa;
     int dump;
@@ -104,14 +109,9 @@ static void parse(int argc, char **argv, struct opts *o)
     static const struct option own[] = {
         {"seat-material", required_argument, NULL, OPT_SEAT_MAT},
         {"body-material", required_argument, NULL, OPT_BODY_MAT},
-        {"sensor", required_argument, NULL, OPT_SENSOR},
+        CLI_SENSOR_LONGOPTS,
         {"input", required_argument, NULL, 'i'},
-        {"layout", required_argument, NULL, OPT_LAYOUT},
-        {"place", required_argument, NULL, OPT_PLACE},
-        {"format", required_argument, NULL, OPT_FORMAT},
         {"frame", required_argument, NULL, OPT_FRAME},
-        {"pad", required_argument, NULL, OPT_PAD},
-        {"roi", required_argument, NULL, OPT_ROI},
         {"fit", required_argument, NULL, OPT_FIT},
         {"scale-kPa", required_argument, NULL, OPT_SCALE},
         {"dump", no_argument, NULL, OPT_DUMP},
@@ -127,7 +127,8 @@ static void parse(int argc, char **argv, struct opts *o)
     const char *archive = NULL;
     cli_caseopts_longopts(own, CLI_CASEOPTS_ONE, longopts,
                           sizeof longopts / sizeof longopts[0]);
-    cli_caseopts_optstring(":hVi:", CLI_CASEOPTS_ONE, shorts, sizeof shorts);
+    cli_caseopts_optstring(":hVi:s:l:r:f:", CLI_CASEOPTS_ONE, shorts,
+                           sizeof shorts);
     while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
         const struct seg_caseopt *co = cli_caseopt_of(c);
         if (co != NULL) {
@@ -137,14 +138,9 @@ static void parse(int argc, char **argv, struct opts *o)
         switch (c) {
         case OPT_SEAT_MAT: o->seat_mat = optarg; break;
         case OPT_BODY_MAT: o->body_mat = optarg; break;
-        case OPT_SENSOR: o->sensor.path = optarg; break;
+        CLI_SENSOR_CASES: cli_sensor_option(&o->sn, c, optarg); break;
         case 'i': archive = optarg; break;
-        case OPT_LAYOUT: o->sensor.layout = optarg; break;
-        case OPT_PLACE: o->sensor.place = optarg; break;
-        case OPT_FORMAT: o->sensor.format = optarg; break;
         case OPT_FRAME: o->sensor.frame = cli_opt_long(optarg, "--frame", 0, 1000000000L); break;
-        case OPT_PAD: o->sensor.pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
-        case OPT_ROI: o->roi = optarg; break;
         case OPT_FIT: o->fit = optarg; break;
         case OPT_SCALE: o->scale_kPa = cli_opt_double(optarg, "--scale-kPa", 1e-6, 1e6); break;
         case OPT_DUMP: o->dump = 1; break;
@@ -161,6 +157,9 @@ static void parse(int argc, char **argv, struct opts *o)
         }
     }
     cli_no_arguments(argc, argv);
+    cli_sensor_finish(&o->sn, 1, NULL);
+    o->sensor.path = o->sn.n_path ? o->sn.path[0] : NULL;
+    o->sensor.sn = &o->sn;
     if (archive && o->sensor.path)
         cli_usage_error("-i ARCHIVE and --sensor FILE exclude each other");
     if (archive && access(archive, F_OK) != 0) {
@@ -258,13 +257,13 @@ int main(int argc, char **argv)
     o.scale_kPa = NAN;
     o.cols = 100;
     o.rows = 40;
+    cli_sensor_init(&o.sn);
     parse(argc, argv, &o);
 
     tui_init(&t);
     t.argc = argc;
     t.argv = argv;
-    if (o.roi && cmp_roi_parse(o.roi, &t.roi) != 0)
-        cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 (m)", o.roi);
+    t.roi = o.sn.roi;
     t.pmax_kPa = o.scale_kPa;
     if ((rc = seg_model_load(cli_datasets_dir(), &sm, &e)) != 0 ||
         (rc = build_case(&o, &sm, &t.c, &e)) != 0 ||
@@ -295,6 +294,7 @@ int main(int argc, char **argv)
     else
         rc = tui_term_run(&t, &e);
     tui_fini(&t);
+    cli_sensor_free(&o.sn);
     if (rc > 128) {
         tui_term_reraise(rc);
         return rc;
