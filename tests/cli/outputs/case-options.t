@@ -24,14 +24,13 @@ run() {
     esac </dev/null >out 2>err
 }
 
-# refused MESSAGE ARGS...: status 64, stderr "PROG: MESSAGE" and the
-# "Try" line, no output, in all three programs
+# refused MESSAGE ARGS...: status 64, stderr the one line
+# "PROG: MESSAGE (see --help)", no output, in all three programs
 refused() {
     msg=$1; shift
     for p in $progs; do
         run $p "$@"; st=$?
-        printf '%s: %s\nTry '"'"'%s --help'"'"' for more information.\n' \
-            "$p" "$msg" "$p" > want
+        printf '%s: %s (see --help)\n' "$p" "$msg" > want
         [ $st -eq 64 ] || say "$p $*: status $st, want 64"
         cmp -s want err || { say "$p $*: stderr"; diff want err; }
         [ -s out ] && say "$p $*: wrote to stdout"
