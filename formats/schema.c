@@ -3,6 +3,7 @@
 #include "schema.h"
 
 #include "sensor.h"
+#include "case_limits.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -195,10 +196,10 @@ struct col_range {
 /* The whole scene (seat, body, backrest surface) fits in +-10 m, as the
  * measured point clouds do (pointcloud.c). */
 #define SCENE_M 10.0
-/* A body segment is shorter than the tallest stature (segment.h's 2.5 m)
- * and lighter than the heaviest body (300 kg). */
-#define SEG_LEN_MAX_M 2.5
-#define SEG_MASS_MAX_KG_ 300.0
+/* A body segment is shorter than the tallest stature and lighter than the
+ * heaviest body (case_limits.h). */
+#define SEG_LEN_MAX_M SEG_STATURE_MAX_M
+#define SEG_MASS_MAX_KG_ SEG_MASS_MAX_KG
 /* Forces and moments: the heaviest body (300 kg) at 1 g is 3 kN; 1 MN
  * leaves room for any lever or friction amplification. */
 #define FORCE_MAX_N 1e6

@@ -42,18 +42,18 @@ int seg_case_check(const struct seg_model *m, const struct seat_case *c,
         return err_set(e, ERR_DATA, "recline_deg %g is outside [%g, %g]",
                        c->recline_deg, SEG_RECLINE_MIN_DEG,
                        SEG_RECLINE_MAX_DEG);
-    if (!(c->stature_m > 0 && c->stature_m <= SEG_STATURE_MAX_M))
-        return err_set(e, ERR_DATA, "stature_m %g is outside (0, %g]",
-                       c->stature_m, SEG_STATURE_MAX_M);
-    if (!(c->mass_kg > 0 && c->mass_kg <= SEG_MASS_MAX_KG))
-        return err_set(e, ERR_DATA, "mass_kg %g is outside (0, %g]",
-                       c->mass_kg, SEG_MASS_MAX_KG);
-    if (!(c->waist_m > 0 && c->waist_m <= SEG_GIRTH_MAX_M))
-        return err_set(e, ERR_DATA, "waist_m %g is outside (0, %g]",
-                       c->waist_m, SEG_GIRTH_MAX_M);
-    if (!(c->chest_m > 0 && c->chest_m <= SEG_GIRTH_MAX_M))
-        return err_set(e, ERR_DATA, "chest_m %g is outside (0, %g]",
-                       c->chest_m, SEG_GIRTH_MAX_M);
+    if (!in_range(c->stature_m, SEG_STATURE_MIN_M, SEG_STATURE_MAX_M))
+        return err_set(e, ERR_DATA, "stature_m %g is outside [%g, %g]",
+                       c->stature_m, SEG_STATURE_MIN_M, SEG_STATURE_MAX_M);
+    if (!in_range(c->mass_kg, SEG_MASS_MIN_KG, SEG_MASS_MAX_KG))
+        return err_set(e, ERR_DATA, "mass_kg %g is outside [%g, %g]",
+                       c->mass_kg, SEG_MASS_MIN_KG, SEG_MASS_MAX_KG);
+    if (!in_range(c->waist_m, SEG_GIRTH_MIN_M, SEG_GIRTH_MAX_M))
+        return err_set(e, ERR_DATA, "waist_m %g is outside [%g, %g]",
+                       c->waist_m, SEG_GIRTH_MIN_M, SEG_GIRTH_MAX_M);
+    if (!in_range(c->chest_m, SEG_GIRTH_MIN_M, SEG_GIRTH_MAX_M))
+        return err_set(e, ERR_DATA, "chest_m %g is outside [%g, %g]",
+                       c->chest_m, SEG_GIRTH_MIN_M, SEG_GIRTH_MAX_M);
     if (!in_range(c->tilt, 0, 1))
         return err_set(e, ERR_DATA, "tilt %g is outside [0, 1]", c->tilt);
     if (!in_range(c->friction, 0, SEG_FRICTION_MAX))

@@ -4,14 +4,9 @@
  * Ranges.  Until this table the three programs typed them apart:
  * seat-segment and seat-pipeline took any body measure in (0, max],
  * seat-tui [0.5, 2.5] m, [10, 300] kg, [0.3, 2.5] m.  The table keeps the
- * stricter, seat-tui's: they hold every subject of ANSUR II
- * (datasets/ansur2/ansur2.csv: stature 1.409-1.993 m, mass 35.8-144.2 kg,
- * waist 0.611-1.379 m, chest 0.695-1.469 m) and the paper's body (1.75 m,
- * 85 kg, 0.81 m, 1.12 m) with a wide margin, and refuse a 5 kg "adult",
- * which the segment masses (fractions of an adult's mass) do not
- * describe.  The upper ends are segment.h's plausibility bounds, which
- * seg_case_check also applies to `case` records.  Recline is the paper's
- * 90-180 deg (section 2.1), tilt eq 32's share 0-1, friction 0-2. */
+ * stricter, seat-tui's, now case_limits.h's (why: there), which
+ * seg_case_check also applies to `case` records.  Tilt is eq 32's share
+ * 0-1, friction 0-2. */
 #include "seg_caseopt.h"
 
 #include <ctype.h>
@@ -26,9 +21,6 @@
 #define STR_(x) #x
 #define STR(x) STR_(x)
 
-#define SEG_STATURE_MIN_M 0.5
-#define SEG_MASS_MIN_KG 10.0
-#define SEG_GIRTH_MIN_M 0.3
 #define SEG_SAMPLE_MAX 1000000.0
 #define SEG_SEED_MAX 4294967295.0
 

@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "case_limits.h"
 #include "body.h"
 #include "err.h"
 #include "seat.h"
@@ -29,17 +30,10 @@ int seg_model_prepare(struct seg_model *m, struct err *e);
  * geometry; the quantities the calibration fits. */
 void seg_spine_angles(const struct seg_posture *p, double theta_deg[3]);
 
-/* The domain seg_case_check accepts (paper section 2.1: recline 90-180 deg;
- * the others are plausibility bounds on input, not model constants). */
-#define SEG_RECLINE_MIN_DEG 90.0
-#define SEG_RECLINE_MAX_DEG 180.0
-#define SEG_STATURE_MAX_M 2.5
-#define SEG_MASS_MAX_KG 300.0
-#define SEG_GIRTH_MAX_M 2.5
-#define SEG_FRICTION_MAX 2.0
+/* The domain seg_case_check accepts: case_limits.h. */
 
-/* Check a case's values (recline in [90, 180], positive mass and stature,
- * tilt in [0, 1], friction >= 0, known posture, positive waist and chest);
+/* Check a case's values (each in case_limits.h's range, tilt in [0, 1],
+ * a known posture);
  * ERR_USAGE-free: returns ERR_DATA with a message naming the field. */
 int seg_case_check(const struct seg_model *m, const struct seat_case *c,
                    struct err *e);

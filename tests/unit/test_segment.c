@@ -3,6 +3,7 @@
  * and the curvature radius against closed forms, contact rules, refused
  * input, case lists. */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -362,6 +363,39 @@ static void segment_caseopt_table(void)
     CHECK(seg_caseopt_whole(seg_caseopt_find("sample"), "0", &v, &e) == ERR_USAGE);
 }
 
+/* A `case` record and a case option have one domain: at each end of every
+ * numeric option's range seg_case_check accepts the record's value, and
+ * refuses the next double outside it. */
+static void segment_record_domain_is_the_options(void)
+{
+    static const struct {
+        const char *opt;
+        size_t off;
+    } f[] = {
+        {"recline", offsetof(struct seat_case, recline_deg)},
+        {"stature-m", offsetof(struct seat_case, stature_m)},
+        {"mass-kg", offsetof(struct seat_case, mass_kg)},
+        {"waist-m", offsetof(struct seat_case, waist_m)},
+        {"chest-m", offsetof(struct seat_case, chest_m)},
+        {"tilt", offsetof(struct seat_case, tilt)},
+        {"friction", offsetof(struct seat_case, friction)},
+    };
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+        const struct seg_caseopt *o = seg_caseopt_find(f[i].opt);
+        CHECK(o != NULL);
+        if (o == NULL)
+            continue;
+        const double at[4] = {o->lo, o->hi, nextafter(o->lo, -HUGE_VAL),
+                              nextafter(o->hi, HUGE_VAL)};
+        for (int k = 0; k < 4; k++) {
+            struct seat_case c = paper_case("normal", 135);
+            struct err e = ERR_INIT;
+            *(double *)(void *)((char *)&c + f[i].off) = at[k];
+            CHECK(seg_case_check(&M, &c, &e) == (k < 2 ? 0 : ERR_DATA));
+        }
+    }
+}
+
 int main(void)
 {
     struct err e = ERR_INIT;
@@ -385,5 +419,6 @@ int main(void)
     RUN(segment_eq4_and_radius_closed_forms());
     RUN(segment_caseset_lists_and_ranges());
     RUN(segment_caseopt_table());
+    RUN(segment_record_domain_is_the_options());
     return check_done();
 }
