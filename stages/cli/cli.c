@@ -29,14 +29,20 @@ const char *cli_prog(void)
     return prog;
 }
 
+/* "PROG: " fmt's text, then tail, on standard error. */
+static void say(const char *tail, const char *fmt, va_list ap)
+{
+    fprintf(stderr, "%s: ", prog);
+    vfprintf(stderr, fmt, ap);
+    fputs(tail, stderr);
+}
+
 void cli_usage_error(const char *fmt, ...)
 {
     va_list ap;
-    fprintf(stderr, "%s: ", prog);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    say(" (see --help)\n", fmt, ap);
     va_end(ap);
-    fputs(" (see --help)\n", stderr);
     exit(64);
 }
 
@@ -146,11 +152,9 @@ void cli_no_arguments(int argc, char *const argv[])
 void cli_warn(const char *fmt, ...)
 {
     va_list ap;
-    fprintf(stderr, "%s: ", prog);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    say("\n", fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
 }
 
 int cli_close_stdout(void)
