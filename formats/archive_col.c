@@ -550,22 +550,25 @@ int ar_attr_u32v(hid_t loc, const char *name, size_t n,
     return rc;
 }
 
-int ar_attr_dbl(hid_t loc, const char *name, double value)
+/* A scalar attribute of the native type (stored as it). */
+static int attr_scalar(hid_t loc, const char *name, hid_t type,
+                       const void *value)
 {
     hid_t s = H5Screate(H5S_SCALAR);
-    int rc = s < 0 ? -1 : attr_write(loc, name, H5T_NATIVE_DOUBLE, s, &value);
+    int rc = s < 0 ? -1 : attr_write(loc, name, type, s, value);
     if (s >= 0)
         H5Sclose(s);
     return rc;
 }
 
+int ar_attr_dbl(hid_t loc, const char *name, double value)
+{
+    return attr_scalar(loc, name, H5T_NATIVE_DOUBLE, &value);
+}
+
 int ar_attr_long(hid_t loc, const char *name, long value)
 {
-    hid_t s = H5Screate(H5S_SCALAR);
-    int rc = s < 0 ? -1 : attr_write(loc, name, H5T_NATIVE_LONG, s, &value);
-    if (s >= 0)
-        H5Sclose(s);
-    return rc;
+    return attr_scalar(loc, name, H5T_NATIVE_LONG, &value);
 }
 
 int ar_attr_fill(hid_t loc, hid_t ftype, hid_t mtype, const void *value)
