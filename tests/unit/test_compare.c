@@ -60,15 +60,24 @@ static void set_values(struct cmp_frame *f, const double *x, double scale)
         f->cell[i].value = scale * x[i];
 }
 
+/* The simulation rastered onto the grid (shifted by shift_u_m), read back
+ * as the frame's values times scale: the scene most tests start from. */
+static double sim[NU * NV];
+
+static void scene(struct seat_ellipse el[2], struct cmp_frame *f,
+                  int calibrated, double shift_u_m, double scale)
+{
+    ellipses(el);
+    grid(f, calibrated);
+    cmp_raster(el, 2, f, shift_u_m, 0, sim);
+    set_values(f, sim, scale);
+}
+
 static void self_compare(void)
 {
     struct seat_ellipse el[2];
-    ellipses(el);
     struct cmp_frame f;
-    grid(&f, 1);
-    static double sim[NU * NV];
-    cmp_raster(el, 2, &f, 0, 0, sim);
-    set_values(&f, sim, 1.0);
+    scene(el, &f, 1, 0, 1.0);
     struct cmp_roi all = {0, 0.3, -HUGE_VAL, HUGE_VAL};
     struct cmp_metrics m;
     struct err e = ERR_INIT;
@@ -107,12 +116,8 @@ static void self_compare(void)
 static void gain_raw(void)
 {
     struct seat_ellipse el[2];
-    ellipses(el);
     struct cmp_frame f;
-    grid(&f, 0);
-    static double sim[NU * NV];
-    cmp_raster(el, 2, &f, 0, 0, sim);
-    set_values(&f, sim, 3e-3); /* an uncalibrated mat: 3 counts per kPa */
+    scene(el, &f, 0, 0, 3e-3); /* an uncalibrated mat: 3 counts per kPa */
     struct cmp_roi band = {0.08, 0.2, -HUGE_VAL, HUGE_VAL};
     struct cmp_metrics m;
     struct err e = ERR_INIT;
@@ -131,14 +136,10 @@ static void gain_raw(void)
 static void shifted(void)
 {
     struct seat_ellipse el[2];
-    ellipses(el);
     struct cmp_frame f;
-    grid(&f, 1);
-    static double sim[NU * NV];
     /* the mat lies two cells to the left (+u) of where it is placed: what
      * cell i records is the pressure at its rectangle moved by 2 DU */
-    cmp_raster(el, 2, &f, 2 * DU, 0, sim);
-    set_values(&f, sim, 1.0);
+    scene(el, &f, 1, 2 * DU, 1.0);
     struct cmp_roi band = {0.08, 0.2, -HUGE_VAL, HUGE_VAL};
     struct cmp_metrics m;
     struct err e = ERR_INIT;
@@ -199,12 +200,8 @@ static void spd_and_roi(void)
 static void show(void)
 {
     struct seat_ellipse el[2];
-    ellipses(el);
     struct cmp_frame f;
-    grid(&f, 1);
-    static double sim[NU * NV];
-    cmp_raster(el, 2, &f, 0, 0, sim);
-    set_values(&f, sim, 1.0);
+    scene(el, &f, 1, 0, 1.0);
     struct cmp_roi band = {0.08, 0.2, -HUGE_VAL, HUGE_VAL};
     static char buf[65536];
     size_t n = cmp_show(&f, sim, &band, 0, 0, "Pa", buf, sizeof buf);
@@ -226,12 +223,8 @@ static void show(void)
 static void regions(void)
 {
     struct seat_ellipse el[2];
-    ellipses(el);
     struct cmp_frame f;
-    grid(&f, 1);
-    static double sim[NU * NV];
-    cmp_raster(el, 2, &f, 0, 0, sim);
-    set_values(&f, sim, 1.0);
+    scene(el, &f, 1, 0, 1.0);
     struct cmp_roi band = {0.085, 0.2, -HUGE_VAL, HUGE_VAL};
     struct cmp_metrics m;
     struct err e = ERR_INIT;
