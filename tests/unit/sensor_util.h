@@ -1,7 +1,9 @@
 /* sensor_util.h - helpers for the sensor-reader unit tests: the path of a
  * bundled real export under $SEAT_DATASETS/recordings (else
  * datasets/recordings; NULL, after saying which path, when it cannot be
- * read: the test then fails), and opening a source on an in-memory text. */
+ * read: the test then fails), opening one as a source of the format it
+ * must be, and opening a source on an in-memory text.  Include after
+ * check.h. */
 #ifndef SEAT_TEST_SENSOR_UTIL_H
 #define SEAT_TEST_SENSOR_UTIL_H
 
@@ -11,7 +13,7 @@
 
 #include "sensor.h"
 
-static const char *recording_path(const char *rel, char *buf, size_t n)
+static inline const char *recording_path(const char *rel, char *buf, size_t n)
 {
     const char *d = getenv("SEAT_DATASETS");
     if (d == NULL || *d == '\0')
@@ -26,9 +28,32 @@ static const char *recording_path(const char *rel, char *buf, size_t n)
     return buf;
 }
 
+/* Open the bundled recording rel (its path left in buf) and check that it
+ * opens, as a source of format want; NULL, after a failed check and the
+ * reader's message, when it cannot be opened. */
+static inline struct sns_source *open_recording(const char *rel,
+                                                enum sns_format want,
+                                                char *buf, size_t n)
+{
+    const char *path = recording_path(rel, buf, n);
+    if (path == NULL) {
+        CHECK(!"the bundled recording is readable");
+        return NULL;
+    }
+    struct sns_source *s = NULL;
+    struct err e = ERR_INIT;
+    CHECK(sns_open(&s, path, NULL, &e) == 0);
+    if (s == NULL) {
+        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+        return NULL;
+    }
+    CHECK(sns_format_of(s) == want);
+    return s;
+}
+
 /* Open text as a source named "mem.txt"; the FILE is returned in *fp for
  * the caller to fclose after sns_close. */
-static int open_text(const char *text, const struct sns_options *o,
+static inline int open_text(const char *text, const struct sns_options *o,
                      struct sns_source **s, FILE **fp, struct err *e)
 {
     *fp = fmemopen((void *)text, strlen(text), "r");
@@ -43,7 +68,7 @@ static int open_text(const char *text, const struct sns_options *o,
 }
 
 /* Expect text to fail at line with a message holding want. */
-static int fails_at(const char *text, const struct sns_options *o, long line,
+static inline int fails_at(const char *text, const struct sns_options *o, long line,
                     const char *want)
 {
     struct sns_source *s = NULL;

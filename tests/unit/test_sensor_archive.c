@@ -17,23 +17,9 @@
 #include "input.h"
 #include "sensor.h"
 #include "sensor_archive.h"
+#include "sensor_util.h"
 
 static char dir[64];
-
-/* Open text as a source; the FILE is for the caller to fclose. */
-static int open_text(const char *text, const struct sns_options *o,
-                     struct sns_source **s, FILE **fp, struct err *e)
-{
-    *fp = fmemopen((void *)text, strlen(text), "r");
-    if (*fp == NULL)
-        return ERR_IO;
-    int rc = sns_open_stream(s, *fp, "mem.txt", o, e);
-    if (rc) {
-        fclose(*fp);
-        *fp = NULL;
-    }
-    return rc;
-}
 
 static const char *path_in(const char *name)
 {

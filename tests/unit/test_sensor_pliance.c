@@ -26,21 +26,13 @@
  * Cells that read 0.000 are taken as unloaded (the vendor's threshold). */
 static void real_file(void)
 {
-    char buf[4096];
-    const char *path = recording_path(
-        "pressuRe_exports/inst/extdata/pliance_test.asc", buf, sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
+    char path[4096];
+    struct sns_source *s = open_recording(
+        "pressuRe_exports/inst/extdata/pliance_test.asc",
+        SNS_PLIANCE, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    struct sns_source *s = NULL;
     struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, NULL, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
-        return;
-    }
-    CHECK(sns_format_of(s) == SNS_PLIANCE);
     /* README: 281 pressure frames, 812 sensors in use */
     CHECK(sns_n_frames(s) == 281);
     CHECK(sns_n_pads(s) == 1);

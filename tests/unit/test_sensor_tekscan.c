@@ -14,22 +14,13 @@
 
 static void real_file(void)
 {
-    char buf[4096];
-    const char *path =
-        recording_path("pressuRe_exports/inst/extdata/iscan_test.csv", buf,
-                    sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
+    char path[4096];
+    struct sns_source *s = open_recording(
+        "pressuRe_exports/inst/extdata/iscan_test.csv",
+        SNS_TEKSCAN, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    struct sns_source *s = NULL;
     struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, NULL, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
-        return;
-    }
-    CHECK(sns_format_of(s) == SNS_TEKSCAN);
     /* README: 309 frames (START_FRAME 1, END_FRAME 309), one pad */
     CHECK(sns_n_frames(s) == 309);
     CHECK(sns_n_pads(s) == 1);

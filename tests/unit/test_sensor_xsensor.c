@@ -53,22 +53,13 @@ static void check_pad(const struct sns_frame *f, struct worst *w)
 
 static void real_file(void)
 {
-    char buf[4096];
-    const char *path =
-        recording_path("pressuRe_exports/inst/extdata/xsensor_data.csv", buf,
-                    sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
+    char path[4096];
+    struct sns_source *s = open_recording(
+        "pressuRe_exports/inst/extdata/xsensor_data.csv",
+        SNS_XSENSOR, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    struct sns_source *s = NULL;
     struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, NULL, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
-        return;
-    }
-    CHECK(sns_format_of(s) == SNS_XSENSOR);
     /* README: frames 1464-1564 (101), two pads of 31 x 11, 0.86 cm, mmHg */
     CHECK(sns_n_frames(s) == 101);
     CHECK(sns_n_pads(s) == 2);
