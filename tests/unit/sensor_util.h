@@ -28,10 +28,12 @@ static inline const char *recording_path(const char *rel, char *buf, size_t n)
     return buf;
 }
 
-/* Open the bundled recording rel (its path left in buf) and check that it
- * opens, as a source of format want; NULL, after a failed check and the
- * reader's message, when it cannot be opened. */
+/* Open the bundled recording rel (its path left in buf) with options o
+ * (NULL: the defaults) and check that it opens, as a source of format
+ * want; NULL, after a failed check and the reader's message, when it
+ * cannot be opened. */
 static inline struct sns_source *open_recording(const char *rel,
+                                                const struct sns_options *o,
                                                 enum sns_format want,
                                                 char *buf, size_t n)
 {
@@ -42,7 +44,7 @@ static inline struct sns_source *open_recording(const char *rel,
     }
     struct sns_source *s = NULL;
     struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, NULL, &e) == 0);
+    CHECK(sns_open(&s, path, o, &e) == 0);
     if (s == NULL) {
         printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
         return NULL;

@@ -31,24 +31,16 @@ static struct sns_layout *layout(void)
 static void real_file(const struct sns_layout *lay, const char *rel,
                       size_t frames, const double total[12])
 {
-    char buf[4096];
-    const char *path = recording_path(rel, buf, sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
-        return;
-    }
     struct sns_options o;
     sns_options_init(&o);
     o.layout = lay;
     o.label_col = 32;
-    struct sns_source *s = NULL;
-    struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, &o, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+    char path[4096];
+    struct sns_source *s =
+        open_recording(rel, &o, SNS_DISCRETE, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    CHECK(sns_format_of(s) == SNS_DISCRETE);
+    struct err e = ERR_INIT;
     CHECK(sns_skipped(s) == 1);
     CHECK(sns_n_frames(s) == frames);
     double sum[12] = {0};

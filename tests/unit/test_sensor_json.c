@@ -18,23 +18,15 @@
 static void real_file(const char *rel, size_t rows, size_t cols,
                       const double sums[10], double first)
 {
-    char buf[4096];
-    const char *path = recording_path(rel, buf, sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
-        return;
-    }
     struct sns_options o;
     sns_options_init(&o);
     o.du_m = o.dv_m = 0.03;
-    struct sns_source *s = NULL;
-    struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, &o, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+    char path[4096];
+    struct sns_source *s =
+        open_recording(rel, &o, SNS_JSON, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    CHECK(sns_format_of(s) == SNS_JSON);
+    struct err e = ERR_INIT;
     CHECK(sns_n_frames(s) == 10);
     /* backwards, so every read seeks */
     for (size_t i = 10; i-- > 0;) {

@@ -29,7 +29,7 @@ static void real_file(void)
     char path[4096];
     struct sns_source *s = open_recording(
         "pressuRe_exports/inst/extdata/pliance_test.asc",
-        SNS_PLIANCE, path, sizeof path);
+        NULL, SNS_PLIANCE, path, sizeof path);
     if (s == NULL)
         return;
     struct err e = ERR_INIT;

@@ -92,7 +92,6 @@ static void negatives(void)
 
 int main(void)
 {
-    (void)recording_path; /* sensor_util.h's; not needed here */
     gsl_set_error_handler_off();
     RUN(tare_modes());
     RUN(negatives());

@@ -17,7 +17,7 @@ static void real_file(void)
     char path[4096];
     struct sns_source *s = open_recording(
         "pressuRe_exports/inst/extdata/iscan_test.csv",
-        SNS_TEKSCAN, path, sizeof path);
+        NULL, SNS_TEKSCAN, path, sizeof path);
     if (s == NULL)
         return;
     struct err e = ERR_INIT;

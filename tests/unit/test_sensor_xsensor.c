@@ -56,7 +56,7 @@ static void real_file(void)
     char path[4096];
     struct sns_source *s = open_recording(
         "pressuRe_exports/inst/extdata/xsensor_data.csv",
-        SNS_XSENSOR, path, sizeof path);
+        NULL, SNS_XSENSOR, path, sizeof path);
     if (s == NULL)
         return;
     struct err e = ERR_INIT;
