@@ -2,13 +2,8 @@
 # subject in the body column (ansur2:SEX:ID), every id twice; the printed
 # percentiles of peak pressure and contact area agree with numpy.percentile
 # over the archive's own ellipse records; the figure is a PNG.
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py, numpy' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py numpy) || { echo "python3 h5py not installed"; exit 77; }
 seat-pipeline --population ansur2 --recline 110,135 -o pop.h5 > summary.txt || exit 1
 grep -q '^population summary: 12136 cases, 0 failed' summary.txt || { cat summary.txt; exit 1; }
 [ "$(head -c 4 pop-population.png | od -An -c | tr -d ' ')" = '211PNG' ] || { echo "no PNG"; exit 1; }

@@ -1,12 +1,7 @@
 # python3 h5py reads the archive without this tool and rebuilds a table
 # from /records/KIND (skipped when h5py is not installed).
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py) || { echo "python3 h5py not installed"; exit 77; }
 seat-convert -i "$CASE_DIR/sample.csv" -o run.h5 || exit 1
 "$py" - <<'PY'
 import math, sys

@@ -8,11 +8,8 @@
 # (u > 0 the occupant's left).  The library's own synthetic tests, with GSL
 # noise and recline and posture too, are tests/unit/test_fit.c.
 fail() { echo "FAIL: $*"; cat fit.csv 2>/dev/null | tail -5; exit 1; }
-py=
-for p in python3 /usr/bin/python3; do
-    "$p" -c 'import h5py, numpy' 2>/dev/null && { py=$p; break; }
-done
-[ -n "$py" ] || { echo "no python3 with h5py and numpy"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py numpy) || { echo "no python3 with h5py and numpy"; exit 77; }
 seat-segment --tilt 0.3,0.7 | seat-forces | seat-contact |
     seat-map --du-m 0.02 --dv-m 0.02 --nv 25 -o maps.h5 || fail "seat-map"
 "$py" - <<'PY' || fail "writing the frames"

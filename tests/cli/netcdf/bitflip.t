@@ -13,13 +13,8 @@
 fail() { echo "FAIL: $*"; exit 1; }
 # (Under make asan, what HDF5 keeps on its failure paths is left out of
 # LeakSanitizer's report by tests/tools/lsan.supp; other leaks still fail.)
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py) || { echo "skip: python3 h5py not installed"; exit 77; }
 command -v seat-convert >/dev/null || { echo "skip: seat-convert not built"; exit 77; }
 seat-segment --recline 100,130 | seat-forces | seat-contact | seat-map -o run.h5 ||
     fail "writing run.h5"

@@ -10,14 +10,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 for p in ncdump h5dump seat-convert seat-pipeline seat-map; do
     command -v $p >/dev/null || { echo "skip: no $p"; exit 77; }
 done
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 &&
-       "$p" -c 'import xarray, netCDF4, h5py' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "skip: python3 xarray/netCDF4/h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with xarray netCDF4 h5py) || { echo "skip: python3 xarray/netCDF4/h5py not installed"; exit 77; }
 
 # a small sensor recording in the Sensomative layout (32 fields a line,
 # the backrest's 12 sensors in fields 13-24)

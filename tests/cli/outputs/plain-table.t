@@ -5,13 +5,8 @@
 # from an archive; quoting survives; TSV refuses a tab or a newline; an
 # unknown kind or column is 65 with a message, a bad option 64.
 fail() { echo "FAIL: $*"; exit 1; }
-py=
-for p in python3 /usr/bin/python3; do # DEB_PKGS has python3-pandas, miller
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import pandas' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || fail "python3 with pandas not found"
+. "$TOP/tests/tools/python.inc"
+py=$(python_with pandas) || fail "python3 with pandas not found" # DEB_PKGS has python3-pandas, miller
 command -v mlr >/dev/null || fail "mlr (miller) not found"
 seat-segment --recline 120,150 --posture normal,slouched | seat-forces | seat-contact > s.csv || fail "stages"
 seat-convert -i s.csv -o s.h5 || fail "archive"

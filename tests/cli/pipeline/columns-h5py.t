@@ -8,13 +8,8 @@
 # column too (skipped when h5py is not installed).
 . "$CASE_DIR/lib.inc"
 need seat-pipeline seat-segment seat-forces seat-contact h5dump
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py) || { echo "skip: python3 h5py not installed"; exit 77; }
 sweep="--recline 90:180:0.04"
 seat-pipeline $sweep --no-maps -q --no-progress -o run.h5 || fail "seat-pipeline exited $?"
 seat-segment $sweep | seat-forces | seat-contact > stream.csv || fail "the stage programs failed"

@@ -9,13 +9,8 @@
 # when h5py is not installed).
 . "$CASE_DIR/lib.inc"
 need seat-pipeline h5dump
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py) || { echo "skip: python3 h5py not installed"; exit 77; }
 seat-pipeline --posture normal,erected --recline 90:180:10 --tilt 0.3,0.5 \
     -q --no-progress -o run.h5 || fail "seat-pipeline exited $?"
 "$py" - <<'PY' || fail "h5py: the chunks are not HDF5's deflate + Fletcher32"

@@ -5,11 +5,8 @@
 # attached and the same values.
 . "$CASE_DIR/lib.inc"
 need seat-pipeline
-py=
-for p in python3 /usr/bin/python3; do
-    command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py, numpy' 2>/dev/null && { py=$p; break; }
-done
-[ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py numpy) || { echo "skip: python3 h5py not installed"; exit 77; }
 S='--recline 90:180:10'
 for k in 1 2; do seat-pipeline $S --shard $k/2 -o s$k.h5 || fail "shard $k"; done
 "$py" - <<'PY' || fail "cannot add an attribute with h5py"

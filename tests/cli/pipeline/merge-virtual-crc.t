@@ -4,11 +4,8 @@
 # is read (the merge's text_crc32 sums the shards' text as merged).
 . "$CASE_DIR/lib.inc"
 need seat-pipeline seat-convert
-py=
-for p in python3 /usr/bin/python3; do
-    command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null && { py=$p; break; }
-done
-[ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py) || { echo "skip: python3 h5py not installed"; exit 77; }
 S='--recline 90:180:10'
 for k in 1 2; do seat-pipeline $S --shard $k/2 -o s$k.h5 || fail "shard $k"; done
 cp s2.h5 bad.h5

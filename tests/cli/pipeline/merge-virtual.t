@@ -26,10 +26,8 @@ cmp c.all v.all || fail "copied and virtual streams differ"
 h5dump -p -d /maps/pressure virtual.h5 | grep -q 'VIRTUAL' || fail "/maps/pressure is not virtual"
 [ $(wc -c < virtual.h5) -lt $(($(wc -c < copied.h5) / 3)) ] || fail "the virtual merge is not small"
 # h5py reads the virtual datasets as the copied ones, every column and map
-py=
-for p in python3 /usr/bin/python3; do
-    command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py, numpy' 2>/dev/null && { py=$p; break; }
-done
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py numpy)
 if [ -n "$py" ]; then
     "$py" - <<'PY' || fail "h5py: the virtual merge differs from the copied one"
 import h5py, numpy

@@ -17,13 +17,8 @@
 #   - an archive of paper cases only has no /maps/pan.
 . "$CASE_DIR/lib.inc"
 need seat-pipeline
-py=
-for p in python3 /usr/bin/python3; do
-    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import h5py' 2>/dev/null; then
-        py=$p; break
-    fi
-done
-[ -n "$py" ] || { echo "skip: python3 h5py not installed"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with h5py) || { echo "skip: python3 h5py not installed"; exit 77; }
 seat-pipeline --model paper,seat --recline 90,120,150 --posture normal,erected \
     -q --no-progress -o both.h5 || fail "seat-pipeline --model paper,seat exited $?"
 seat-pipeline --recline 90,120,150 --posture normal,erected \
