@@ -71,6 +71,21 @@ static void simulate(const struct seat_case *c, double scale,
 
 static const struct cmp_roi whole = {0, 0.5, -HUGE_VAL, HUGE_VAL};
 
+/* Fit, from the case start, a grid frame made from the case truth at
+ * scale with noise noise_rel: cmp_fit_frame's status, its result in *r. */
+static int fit_made(const struct seat_case *truth, double scale,
+                    double noise_rel, const struct seat_case *start,
+                    const struct cmp_fit_spec *sp, struct cmp_fit_result *r)
+{
+    struct cmp_frame f;
+    struct err e = ERR_INIT;
+    grid(&f);
+    simulate(truth, scale, noise_rel, &f);
+    int rc = cmp_fit_frame(&fm, start, sp, &f, &whole, r, &e);
+    cmp_frame_free(&f);
+    return rc;
+}
+
 /* Noise free: M = 0 at the true case exactly, and the free gain is the
  * frame's scale (m = g s solved exactly). */
 static void exact_frame_has_zero_misfit(void)
@@ -99,23 +114,19 @@ static void recovers_tilt(void)
     struct cmp_fit_spec sp;
     cmp_fit_spec_init(&sp);
     for (size_t k = 0; k < 5; k++) {
-        struct cmp_frame f;
-        struct seat_case c;
+        struct seat_case truth, start;
         struct cmp_fit_result r;
-        struct err e = ERR_INIT;
-        grid(&f);
-        base_case(&c);
-        c.tilt = tilts[k];
-        simulate(&c, 37.5, NOISE_REL, &f);
-        c.tilt = 0.5; /* the start says nothing */
-        CHECK(cmp_fit_frame(&fm, &c, &sp, &f, &whole, &r, &e) == 0);
+        base_case(&truth);
+        truth.tilt = tilts[k];
+        start = truth;
+        start.tilt = 0.5; /* the start says nothing */
+        CHECK(fit_made(&truth, 37.5, NOISE_REL, &start, &sp, &r) == 0);
         CHECK(r.loaded == 1);
         CHECK_NEAR(r.tilt, tilts[k], 0, 0.02);
         CHECK(r.edge == 0);
         CHECK(r.curv_tilt > 0);
         CHECK(isfinite(r.se_tilt) && r.se_tilt < 0.05);
         CHECK(r.misfit < 0.2);
-        cmp_frame_free(&f);
     }
 }
 
@@ -128,21 +139,16 @@ static void recovers_tilt_and_recline(void)
     cmp_fit_spec_init(&sp);
     sp.what = CMP_FIT_TILT | CMP_FIT_RECLINE;
     for (size_t k = 0; k < 3; k++) {
-        struct cmp_frame f;
-        struct seat_case c;
+        struct seat_case truth, start;
         struct cmp_fit_result r;
-        struct err e = ERR_INIT;
-        grid(&f);
-        base_case(&c);
-        c.tilt = 0.4;
-        c.recline_deg = phis[k];
-        simulate(&c, 1, NOISE_REL, &f);
-        base_case(&c);
-        CHECK(cmp_fit_frame(&fm, &c, &sp, &f, &whole, &r, &e) == 0);
+        base_case(&truth);
+        truth.tilt = 0.4;
+        truth.recline_deg = phis[k];
+        base_case(&start);
+        CHECK(fit_made(&truth, 1, NOISE_REL, &start, &sp, &r) == 0);
         CHECK_NEAR(r.recline_deg, phis[k], 0, 1);
         CHECK_NEAR(r.tilt, 0.4, 0, 0.03);
         CHECK(r.curv_recline_per_deg2 > 0);
-        cmp_frame_free(&f);
     }
 }
 
@@ -155,20 +161,15 @@ static void recovers_posture(void)
     cmp_fit_spec_init(&sp);
     sp.what = CMP_FIT_TILT | CMP_FIT_POSTURE;
     for (size_t k = 0; k < 2; k++) {
-        struct cmp_frame f;
-        struct seat_case c;
+        struct seat_case truth, start;
         struct cmp_fit_result r;
-        struct err e = ERR_INIT;
-        grid(&f);
-        base_case(&c);
-        strcpy(c.posture, postures[k]);
-        c.tilt = 0.6;
-        simulate(&c, 1, NOISE_REL, &f);
-        base_case(&c);
-        CHECK(cmp_fit_frame(&fm, &c, &sp, &f, &whole, &r, &e) == 0);
+        base_case(&truth);
+        strcpy(truth.posture, postures[k]);
+        truth.tilt = 0.6;
+        base_case(&start);
+        CHECK(fit_made(&truth, 1, NOISE_REL, &start, &sp, &r) == 0);
         CHECK(strcmp(r.posture, postures[k]) == 0);
         CHECK_NEAR(r.tilt, 0.6, 0, 0.03);
-        cmp_frame_free(&f);
     }
 }
 
@@ -176,20 +177,15 @@ static void recovers_posture(void)
 static void edge_is_flagged(void)
 {
     struct cmp_fit_spec sp;
-    struct cmp_frame f;
     struct seat_case c;
     struct cmp_fit_result r;
-    struct err e = ERR_INIT;
     cmp_fit_spec_init(&sp);
     sp.tilt_lo = 0.5;
-    grid(&f);
     base_case(&c);
     c.tilt = 0.2;
-    simulate(&c, 1, 0, &f);
-    CHECK(cmp_fit_frame(&fm, &c, &sp, &f, &whole, &r, &e) == 0);
+    CHECK(fit_made(&c, 1, 0, &c, &sp, &r) == 0);
     CHECK(r.edge == 1);
     CHECK_NEAR(r.tilt, 0.5, 0, 1e-12);
-    cmp_frame_free(&f);
 }
 
 /* A frame without load: nothing fitted, said so; a ROI without cells is
