@@ -1,8 +1,8 @@
 # Issue 18 item 4: the largest cells a reader accepts (+-1e9), and beyond, a constant and an all-zero
-# frame are shown without a crash.  The shades follow from the definition
-# (compare_show.c): a cell's shade is ":-=+*#%@"[floor(7.999 * x / peak)],
-# '.' for x <= 0, so 1, 2, 3 against a peak of 1e9 are all ':' and the
-# peak is '@'; against a peak of 3 they are '=' (2.67), '#' (5.33), '@'.
+# frame are shown without a crash.  The frames and the shades that follow
+# from the definition: tests/tools/extreme.inc; against a peak of 3, 1, 2, 3
+# are '=' (2.67), '#' (5.33), '@'.
+. "$TOP/tests/tools/extreme.inc"
 fail=0
 opts=
 show() { # FILE EXPECTED-MAP-LINES...
@@ -12,25 +12,12 @@ show() { # FILE EXPECTED-MAP-LINES...
     got=$(sed -n '3,4p' out)
     want=$(printf '%s\n' "$@")
     [ "$got" = "$want" ] || { echo "$f: map"; echo "$got"; echo "want"; echo "$want"; fail=1; }
+    if [ "$f" = huge.csv ]; then
+        grep -q 'peak 1e+09 raw' out || { echo "huge.csv: peak line"; cat out; fail=1; }
+    fi
 }
-printf '1,2\n3,1e9\n' > huge.csv
-show huge.csv '::' ':@'
-grep -q 'peak 1e+09 raw' out || { echo "huge.csv: peak line"; cat out; fail=1; }
-# (a negative reading is refused unless --allow-negative: negative.t)
-printf '1,2\n3,-1e9\n' > negative.csv
-opts=--allow-negative
-show negative.csv '=#' '@.'
-opts=
-printf '5,5\n5,5\n' > constant.csv
-show constant.csv '@@' '@@'
-printf '0,0\n0,0\n' > zero.csv
-show zero.csv '..' '..'
+extreme_frames
 printf '1e9,1e9\n1e9,1e9\n' > allhuge.csv
 show allhuge.csv '@@' '@@'
-# Beyond a reader's physical range (|cell| <= 1e9 in the file's units) a
-# cell is refused with its place, never drawn or summed.
-printf '1,2\n3,1e308\n' > beyond.csv
-seat-frames --ascii --pitch 0.01 beyond.csv >out 2>err; st=$?
-[ $st -eq 65 ] || { echo "beyond.csv: exit $st, want 65"; fail=1; }
-grep -q 'beyond.csv:.*cell 1e+308 is outside' err || { echo "beyond.csv: message"; cat err; fail=1; }
+refused_beyond seat-frames --ascii --pitch 0.01
 exit $fail
