@@ -13,11 +13,8 @@ seat-convert -i in.csv | cmp - in.csv || fail "the generator's form is not seat-
 seat-convert -i in.csv -o big.h5 || fail "stream to archive"
 seat-convert -i big.h5 -o back.csv || fail "archive to stream"
 cmp in.csv back.csv || fail "the round trip changed the stream"
-py=
-for p in python3 /usr/bin/python3; do
-    command -v "$p" >/dev/null 2>&1 && { py=$p; break; }
-done
-[ -n "$py" ] || { echo "no python3: memory not measured"; exit 0; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with) || { echo "no python3: memory not measured"; exit 0; }
 # a sanitizer build keeps freed memory in quarantine: its peak says nothing
 if ldd "$(command -v seat-convert)" 2>/dev/null | grep -q 'lib[at]san'; then
     echo "a sanitizer build: memory not measured"; exit 0
@@ -25,16 +22,9 @@ fi
 awk -v n=50000 -f "$CASE_DIR/gen-stream.awk" > small.csv
 seat-convert -i small.csv -o small.h5 || fail "small archive"
 "$py" - <<'PY' || exit 1
-import resource, subprocess, sys
-def peak_kb(args):
-    # ru_maxrss of the one child waited for since the last call: run each
-    # in its own python child so the maximum is that command's own
-    code = ("import resource,subprocess,sys;"
-            "subprocess.run(sys.argv[1:],check=True,stdout=subprocess.DEVNULL);"
-            "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-    out = subprocess.run([sys.executable, "-c", code] + args, check=True,
-                         capture_output=True, text=True).stdout
-    return int(out.split()[-1])
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["TOP"], "tests", "tools"))
+from peak_kb import peak_kb  # noqa: E402 (tests/tools/peak_kb.py)
 w50 = peak_kb(["seat-convert", "-i", "small.csv", "-o", "w50.h5"])
 w100 = peak_kb(["seat-convert", "-i", "in.csv", "-o", "w100.h5"])
 r50 = peak_kb(["seat-convert", "-i", "small.h5"])

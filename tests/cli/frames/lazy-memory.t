@@ -2,23 +2,15 @@
 # 32 x 32 cells (60 MB of text, 160 MB as doubles) needs no more
 # memory than on one of 2 000 frames, give or take the index of byte
 # offsets (24 bytes a frame, under 1 MB).  Peak RSS through python3.
-py=
-for p in python3 /usr/bin/python3; do
-    command -v "$p" >/dev/null 2>&1 && { py=$p; break; }
-done
-[ -n "$py" ] || { echo "no python3"; exit 77; }
+. "$TOP/tests/tools/python.inc"
+py=$(python_with) || { echo "no python3"; exit 77; }
 gen() { awk -v n="$1" 'BEGIN{for(f=0;f<n;f++){for(r=0;r<32;r++){l="";for(c=0;c<32;c++)l=l (c?",":"") ((f+r*c)%97); print l} print ""}}'; }
 gen 2000 > small.csv
 gen 20000 > big.csv
 "$py" - <<'PY' || exit 1
-import subprocess, sys
-def peak_kb(args):
-    code = ("import resource,subprocess,sys;"
-            "subprocess.run(sys.argv[1:],check=True,stdout=subprocess.DEVNULL);"
-            "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-    out = subprocess.run([sys.executable, "-c", code] + args, check=True,
-                         capture_output=True, text=True).stdout
-    return int(out.split()[-1])
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["TOP"], "tests", "tools"))
+from peak_kb import peak_kb  # noqa: E402 (tests/tools/peak_kb.py)
 a = peak_kb(["seat-frames", "--pitch", "0.01", "small.csv"])
 b = peak_kb(["seat-frames", "--pitch", "0.01", "big.csv"])
 print("peak RSS kB: 2000 frames %d, 20000 frames %d" % (a, b))
