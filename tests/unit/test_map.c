@@ -12,23 +12,14 @@
 
 #include "check.h"
 #include "contact.h"
+#include "ellipse_util.h"
 #include "map.h"
 #include "units.h"
 
 static struct seat_ellipse ellipse(double u, double v, double a, double b,
                                    double th_deg, double p0)
 {
-    struct seat_ellipse el;
-    memset(&el, 0, sizeof el);
-    el.seg = 5;
-    el.side = 'L';
-    el.u_m = u;
-    el.v_m = v;
-    el.a_m = a;
-    el.b_m = b;
-    el.k = b / a;
-    el.theta_deg = th_deg;
-    el.p0_Pa = p0;
+    struct seat_ellipse el = test_ellipse(5, u, v, a, b, th_deg, p0);
     el.F_N = 2.0 / 3.0 * UNIT_PI * a * b * p0; /* eq 31 */
     return el;
 }

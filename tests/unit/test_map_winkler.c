@@ -14,6 +14,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "check.h"
+#include "ellipse_util.h"
 #include "map.h"
 #include "map_winkler.h"
 #include "units.h"
@@ -22,17 +23,7 @@
 static struct seat_ellipse patch(double u, double v, double a, double b,
                                  double th_deg, double p0, double n)
 {
-    struct seat_ellipse el;
-    memset(&el, 0, sizeof el);
-    el.seg = 4;
-    el.side = 'L';
-    el.u_m = u;
-    el.v_m = v;
-    el.a_m = a;
-    el.b_m = b;
-    el.k = b / a;
-    el.theta_deg = th_deg;
-    el.p0_Pa = p0;
+    struct seat_ellipse el = test_ellipse(4, u, v, a, b, th_deg, p0);
     el.exponent = n;
     snprintf(el.law, sizeof el.law, "%s", SEAT_LAW_WINKLER);
     snprintf(el.surface, sizeof el.surface, "%s", SEAT_SURFACE_PAN);
