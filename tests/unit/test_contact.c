@@ -80,29 +80,39 @@ static void fill_case(struct seat_case *c, struct seat_segment seg[],
         seg[i].lateral_m = seg[i].contact_v_m = NAN;
     }
     /* lumbar and thoracic-1 in contact */
-    seg[4].contact = frc[4].contact = 1;
-    seg[4].lateral_m = 0.038;
-    seg[4].contact_v_m = 0.14;
-    seg[4].radius_h_m = 0.13;
-    seg[4].radius_v_m = 0.4;
-    frc[4].fn_N = 50;
-    seg[6].contact = frc[6].contact = 1;
-    seg[6].lateral_m = 0.09;
-    seg[6].contact_v_m = 0.4;
-    seg[6].radius_h_m = 0.18;
-    seg[6].radius_v_m = 0.6;
-    frc[6].fn_N = 30;
+    static const struct {
+        int i;
+        double lateral_m, contact_v_m, radius_h_m, radius_v_m, fn_N;
+    } touch[] = {{4, 0.038, 0.14, 0.13, 0.4, 50},
+                 {6, 0.09, 0.4, 0.18, 0.6, 30}};
+    for (size_t k = 0; k < sizeof touch / sizeof touch[0]; k++) {
+        int i = touch[k].i;
+        seg[i].contact = frc[i].contact = 1;
+        seg[i].lateral_m = touch[k].lateral_m;
+        seg[i].contact_v_m = touch[k].contact_v_m;
+        seg[i].radius_h_m = touch[k].radius_h_m;
+        seg[i].radius_v_m = touch[k].radius_v_m;
+        frc[i].fn_N = touch[k].fn_N;
+    }
     /* a contact that lifted off carries no ellipse */
     frc[5].contact = 0;
     frc[5].fn_N = 12;
 }
 
-static void tilt_splits_left_right(void)
+/* The parameters both solve tests use: a seat of 60 kPa (nu 0) against a
+ * body of 40 kPa (nu 0.5). */
+static struct cnt_params params(void)
 {
     struct cnt_params p;
     memset(&p, 0, sizeof p);
     p.seat_mat = constant(60e3, 0);
     p.body_mat = constant(40e3, 0.5);
+    return p;
+}
+
+static void tilt_splits_left_right(void)
+{
+    struct cnt_params p = params();
     struct seat_case c;
     struct seat_segment seg[SEAT_N_SEG];
     struct seat_force frc[SEAT_N_SEG];
@@ -136,10 +146,7 @@ static void tilt_splits_left_right(void)
 
 static void solve_errors_leave_out_untouched(void)
 {
-    struct cnt_params p;
-    memset(&p, 0, sizeof p);
-    p.seat_mat = constant(60e3, 0);
-    p.body_mat = constant(40e3, 0.5);
+    struct cnt_params p = params();
     struct seat_case c;
     struct seat_segment seg[SEAT_N_SEG];
     struct seat_force frc[SEAT_N_SEG];
