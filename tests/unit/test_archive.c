@@ -13,19 +13,9 @@
 
 #include "archive.h"
 #include "check.h"
+#include "tmpdir_util.h"
 #include "schema.h"
 #include "stream.h"
-
-static char dir[256];
-
-static const char *path_in(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
 
 static int exists(const char *p)
 {
@@ -592,11 +582,8 @@ static void test_damaged(void)
 
 int main(void)
 {
-    snprintf(dir, sizeof dir, "/tmp/test_archive.XXXXXX");
-    if (mkdtemp(dir) == NULL) {
-        printf("cannot make a temporary folder\n0 passed, 1 failed\n");
+    if (temp_dir_make("test_archive") != 0)
         return 1;
-    }
     char cmd[600];
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     RUN(test_round_trip());

@@ -20,17 +20,7 @@
 #include "archive.h"
 #include "archive_maps.h"
 #include "check.h"
-
-static char dir[256];
-
-static const char *path_in(const char *name)
-{
-    static char buf[4][512];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
+#include "tmpdir_util.h"
 
 /* Cell i of map m: varied bits, with NaN, -0, a subnormal and zeros. */
 static float cell(int m, size_t i)
@@ -264,11 +254,8 @@ static void test_archive_reader(void)
 
 int main(void)
 {
-    snprintf(dir, sizeof dir, "/tmp/test_map_zip.XXXXXX");
-    if (mkdtemp(dir) == NULL) {
-        printf("cannot make a temporary folder\n0 passed, 1 failed\n");
+    if (temp_dir_make("test_map_zip") != 0)
         return 1;
-    }
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     RUN(test_small_grid());
     RUN(test_large_grid());

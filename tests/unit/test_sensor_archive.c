@@ -14,21 +14,11 @@
 
 #include "archive.h"
 #include "check.h"
+#include "tmpdir_util.h"
 #include "input.h"
 #include "sensor.h"
 #include "sensor_archive.h"
 #include "sensor_util.h"
-
-static char dir[64];
-
-static const char *path_in(const char *name)
-{
-    static char buf[4][128];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
 
 /* 3 frames of 4 x 5 cells, kPa, 5.08 mm pitch; B = no sensel. */
 static const char tekscan[] =
@@ -217,11 +207,8 @@ static void no_frames(void)
 
 int main(void)
 {
-    snprintf(dir, sizeof dir, "/tmp/test_sensor_archive.XXXXXX");
-    if (mkdtemp(dir) == NULL) {
-        printf("cannot make a temporary folder\n0 passed, 1 failed\n");
+    if (temp_dir_make("test_sensor_archive") != 0)
         return 1;
-    }
     RUN(every_cell());
     RUN(two_pads());
     RUN(discrete());
