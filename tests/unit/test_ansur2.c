@@ -13,6 +13,7 @@
 
 #include "ansur2.h"
 #include "seg_load.h"
+#include "case_util.h"
 #include "check.h"
 #include "segment.h"
 #include "units.h"
@@ -45,11 +46,7 @@ static struct seat_case paper_case(void)
 
 static void build(const struct seat_case *c, struct seat_segment s[9])
 {
-    struct err e = ERR_INIT;
-    int rc = seg_build(&M, NULL, c, s, &e);
-    if (rc != 0)
-        printf("seg_build: %s\n", e.msg);
-    CHECK(rc == 0);
+    CHECK(build_segments(&M, c, s) == 0);
 }
 
 /* NaN and 0 both mean "not measured": the paper's subject, bit for bit. */

@@ -11,6 +11,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "seg_load.h"
+#include "case_util.h"
 #include "check.h"
 #include "forces.h"
 #include "segment.h"
@@ -21,29 +22,15 @@ static const struct frc_params P = FRC_PARAMS_DEFAULT;
 
 static struct seat_case mk(const char *posture, double recline, double u)
 {
-    struct seat_case c;
-    memset(&c, 0, sizeof c);
-    snprintf(c.id, sizeof c.id, "t");
-    snprintf(c.posture, sizeof c.posture, "%s", posture);
-    const struct seg_body *b = seg_body_find(&M, "paper");
-    c.stature_m = b->stature_m;
-    c.mass_kg = b->mass_kg;
-    c.waist_m = b->waist_m;
-    c.chest_m = b->chest_m;
-    c.recline_deg = recline;
-    c.tilt = 0.5;
-    c.friction = u;
-    return c;
+    return paper_subject_case(&M, posture, recline, u);
 }
 
 static int solve(const struct seat_case *c, struct seat_segment s[9],
                  struct seat_force f[9])
 {
     struct err e = ERR_INIT;
-    int rc = seg_build(&M, NULL, c, s, &e);
-    if (rc == 0)
-        rc = frc_solve(&P, c, s, f, &e);
-    if (rc != 0)
+    int rc = build_segments(&M, c, s);
+    if (rc == 0 && (rc = frc_solve(&P, c, s, f, &e)) != 0)
         printf("solve: %s\n", e.msg);
     return rc;
 }

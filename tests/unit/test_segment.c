@@ -11,6 +11,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "seg_load.h"
+#include "case_util.h"
 #include "check.h"
 #include "seg_caseopt.h"
 #include "segment.h"
@@ -26,29 +27,14 @@ static const char *datasets(void)
 
 static struct seat_case paper_case(const char *posture, double recline)
 {
-    struct seat_case c;
-    memset(&c, 0, sizeof c);
-    snprintf(c.id, sizeof c.id, "t");
-    snprintf(c.posture, sizeof c.posture, "%s", posture);
+    struct seat_case c = paper_subject_case(&M, posture, recline, 0.3);
     snprintf(c.body, sizeof c.body, "paper");
-    const struct seg_body *b = seg_body_find(&M, "paper");
-    c.stature_m = b->stature_m;
-    c.mass_kg = b->mass_kg;
-    c.waist_m = b->waist_m;
-    c.chest_m = b->chest_m;
-    c.recline_deg = recline;
-    c.tilt = 0.5;
-    c.friction = 0.3;
     return c;
 }
 
 static int build(const struct seat_case *c, struct seat_segment s[9])
 {
-    struct err e = ERR_INIT;
-    int rc = seg_build(&M, NULL, c, s, &e);
-    if (rc != 0)
-        printf("seg_build: %s\n", e.msg);
-    return rc;
+    return build_segments(&M, c, s);
 }
 
 /* Table 1 (paper): theta5-7 within 2.5 deg for normal and slouched, 3 deg
