@@ -1,7 +1,9 @@
 /* fuzz_sensor.h - the body shared by the frame-reader fuzz targets
  * (fuzz_sensor_<reader>.c): open the bytes as a source of one format, read
  * every frame and pad in order and a few out of order, compute the frame
- * record and place each frame on the backrest. */
+ * record and place each frame on the backrest.  fuzz_sensor_format() is
+ * the whole target of a reader that needs no more than its format forced
+ * and, where pitch_m > 0, a cell pitch of pitch_m. */
 #ifndef SEAT_FUZZ_SENSOR_H
 #define SEAT_FUZZ_SENSOR_H
 
@@ -14,8 +16,8 @@
 #include "compare_place.h"
 #include "sensor.h"
 
-static int fuzz_sensor(const uint8_t *data, size_t size,
-                       const struct sns_options *o)
+static inline int fuzz_sensor(const uint8_t *data, size_t size,
+                              const struct sns_options *o)
 {
     if (size == 0)
         return 0;
@@ -55,6 +57,19 @@ static int fuzz_sensor(const uint8_t *data, size_t size,
     fclose(f);
     free(copy);
     return 0;
+}
+
+static inline int fuzz_sensor_format(const uint8_t *data, size_t size,
+                                     enum sns_format format, double pitch_m)
+{
+    struct sns_options o;
+    sns_options_init(&o);
+    o.format = format;
+    if (pitch_m > 0) {
+        o.du_m = pitch_m;
+        o.dv_m = pitch_m;
+    }
+    return fuzz_sensor(data, size, &o);
 }
 
 #endif

@@ -5,10 +5,5 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    struct sns_options o;
-    sns_options_init(&o);
-    o.format = SNS_JSON;
-    o.du_m = 0.01;
-    o.dv_m = 0.01;
-    return fuzz_sensor(data, size, &o);
+    return fuzz_sensor_format(data, size, SNS_JSON, 0.01);
 }

@@ -5,8 +5,5 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    struct sns_options o;
-    sns_options_init(&o);
-    o.format = SNS_PLIANCE;
-    return fuzz_sensor(data, size, &o);
+    return fuzz_sensor_format(data, size, SNS_PLIANCE, 0);
 }
