@@ -69,6 +69,28 @@ static inline int open_text(const char *text, const struct sns_options *o,
     return rc;
 }
 
+/* Open text as a source that must open (a failed check, and the reader's
+ * message, when it does not: NULL); close_text closes it and its FILE. */
+static inline struct sns_source *open_text_ok(const char *text,
+                                              const struct sns_options *o,
+                                              FILE **fp)
+{
+    struct sns_source *s = NULL;
+    struct err e = ERR_INIT;
+    CHECK(open_text(text, o, &s, fp, &e) == 0);
+    if (*fp == NULL) {
+        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+        return NULL;
+    }
+    return s;
+}
+
+static inline void close_text(struct sns_source *s, FILE *fp)
+{
+    sns_close(s);
+    fclose(fp);
+}
+
 /* Expect text to fail at line with a message holding want. */
 static inline int fails_at(const char *text, const struct sns_options *o, long line,
                     const char *want)

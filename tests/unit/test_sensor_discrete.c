@@ -89,14 +89,13 @@ static void bad_inputs(const struct sns_layout *lay)
     o.skip_lines = -1;
     char two[sizeof row * 2];
     snprintf(two, sizeof two, "%s%s", row, row);
-    CHECK(open_text(two, &o, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(two, &o, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_skipped(s) == 0 && sns_n_frames(s) == 2);
         CHECK(sns_read(s, 1, 1, &f, &e) == 0);
         CHECK(f->cells[0] == 13 && f->cells[11] == 24 && f->rows == 1);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
 }
 
@@ -112,16 +111,15 @@ static void matrix(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(good, &o, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(good, &o, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_n_frames(s) == 2);
         CHECK(sns_read(s, 1, 1, &f, &e) == 0);
         CHECK(f->rows == 2 && f->cols == 3 && f->cells[0] == 7 &&
               isnan(f->cells[4]) && f->line == 5 && f->units == SNS_KPA);
         CHECK(f->du_m == 0.01 && f->dv_m == 0.02);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
     CHECK(fails_at("1,2,3\n4,5,6\n\n7,8,9\n", &o, 4, "frame 2 is truncated"));
     CHECK(fails_at("1,2,3\n4,5,6\n\n7,8\n", &o, 4, "has 2 cells, the first"));

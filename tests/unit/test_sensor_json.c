@@ -59,13 +59,12 @@ static void bad_inputs(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(t, &o, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(t, &o, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_n_frames(s) == 1 && sns_read(s, 0, 1, &f, &e) == 0);
         CHECK(f->cells[3] == 4 && f->line == 2);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
     /* too few and too many readings; text in a number */
     snprintf(t, sizeof t, "%s\"s_readings\": [1, 2, 3]}}}", head);

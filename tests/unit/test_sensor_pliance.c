@@ -144,11 +144,9 @@ static void small_file(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(text, NULL, &s, &fp, &e) == 0);
-    if (fp == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+    s = open_text_ok(text, NULL, &fp);
+    if (s == NULL)
         return;
-    }
     CHECK(sns_format_of(s) == SNS_PLIANCE);
     CHECK(sns_n_frames(s) == 2);
     const struct sns_frame *f;
@@ -176,8 +174,7 @@ static void small_file(void)
     sns_frame_rec_fill(f, &r);
     CHECK(r.sum == 0 && isnan(r.cop_u_m) && isnan(f->vendor_cop_u_m));
     CHECK(f->vendor_load_N == 0);
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
 }
 
 static void bad_inputs(void)

@@ -36,8 +36,7 @@ static int tared(enum sns_tare t, double v, size_t index, double out[4])
     int rc = sns_read(s, 2 - index, 1, &f, &e) || sns_read(s, index, 1, &f, &e);
     if (rc == 0)
         memcpy(out, f->cells, 4 * sizeof *out);
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
     return rc;
 }
 
@@ -72,13 +71,12 @@ static void negatives(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text("5,6\n7,8\n\n9,6\n-3,1\n", &o, &s, &fp, &e) == 0);
-    if (fp == NULL)
+    s = open_text_ok("5,6\n7,8\n\n9,6\n-3,1\n", &o, &fp);
+    if (s == NULL)
         return;
     const struct sns_frame *f;
     CHECK(sns_read(s, 1, 1, &f, &e) == 0 && f->cells[2] == -3);
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
     /* options from their command-line text */
     sns_options_init(&o);
     CHECK(sns_option(&o, "tare", "min", &e) == 0 && o.tare == SNS_TARE_MIN);

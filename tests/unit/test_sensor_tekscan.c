@@ -125,8 +125,8 @@ static void small_file(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(text, NULL, &s, &fp, &e) == 0);
-    if (fp == NULL)
+    s = open_text_ok(text, NULL, &fp);
+    if (s == NULL)
         return;
     CHECK(sns_n_frames(s) == 2);
     const struct sns_frame *f;
@@ -139,8 +139,7 @@ static void small_file(void)
     CHECK(r.cells == 5 && r.sum == 16 && r.peak == 6);
     /* load = sum of kPa x 1000 x cell area (5.08 mm square) */
     CHECK_NEAR(r.load_N, 16e3 * 0.00508 * 0.00508, 1e-12, 0);
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
 }
 
 /* F-Scan writes "Frame n" alone: frame n is at (n - START_FRAME) x
@@ -157,19 +156,17 @@ static void time_from_header(void)
     FILE *fp;
     struct err e = ERR_INIT;
     const struct sns_frame *f;
-    CHECK(open_text(with, NULL, &s, &fp, &e) == 0);
-    if (fp == NULL)
+    s = open_text_ok(with, NULL, &fp);
+    if (s == NULL)
         return;
     CHECK(sns_read(s, 0, 1, &f, &e) == 0 && f->time_s == 0);
     CHECK(sns_read(s, 1, 1, &f, &e) == 0 && f->time_s == 0.25);
-    sns_close(s);
-    fclose(fp);
-    CHECK(open_text(without, NULL, &s, &fp, &e) == 0);
-    if (fp == NULL)
+    close_text(s, fp);
+    s = open_text_ok(without, NULL, &fp);
+    if (s == NULL)
         return;
     CHECK(sns_read(s, 1, 1, &f, &e) == 0 && isnan(f->time_s));
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
 }
 
 /* The same file with CRLF line ends (Windows exports) reads the same. */
@@ -182,14 +179,13 @@ static void crlf(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(text, NULL, &s, &fp, &e) == 0);
-    if (fp == NULL)
+    s = open_text_ok(text, NULL, &fp);
+    if (s == NULL)
         return;
     const struct sns_frame *f;
     CHECK(sns_n_frames(s) == 1 && sns_read(s, 0, 1, &f, &e) == 0);
     CHECK(f->cells[5] == 6 && isnan(f->cells[4]) && f->units == SNS_KPA);
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
 }
 
 static void bad_inputs(void)

@@ -122,15 +122,14 @@ static void bad_inputs(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(good, NULL, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(good, NULL, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_n_frames(s) == 1 && sns_n_pads(s) == 1);
         CHECK(sns_read(s, 0, 1, &f, &e) == 0);
         CHECK(f->frame == 7 && f->cells[2] == 3 && f->cells[3] == 0);
         CHECK_NEAR(f->du_m, 0.0127, 1e-12, 0);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
     /* truncated: the file ends after one of two rows */
     CHECK(fails_at(HEAD PAD("2", "2") "1,0,,,\n", NULL, 11,
