@@ -4,19 +4,22 @@
 # numbers in records are plain decimals.  Each refusal: exit 65, FILE:LINE
 # and the column, no output file.
 . "$CASE_DIR/lib.inc"
+# refused KIND COL VALUE IN PROG OUT [TAIL]: with column COL of IN's first
+# KIND record set to VALUE (its line in $n), PROG -i bad.csv -o OUT exits
+# 65 with "PROG: bad.csv:$n: column 'COL'" and then TAIL (a regex), no OUT.
+refused() {
+    n=$(setcol "$1" "$2" "$3" "$4" bad.csv)
+    expect 65 "^$5: bad.csv:$n: column '$2'${7:-}" "$6" "$5" -i bad.csv -o "$6"
+}
 seat-segment --recline 120,150 > s.csv && seat-forces -i s.csv > f.csv &&
     seat-contact -i f.csv > c.csv || exit 1
 # the reproducers of the issue
-n=$(setcol ellipse p0_Pa 1e100 c.csv bad.csv)
-expect 65 "^seat-map: bad.csv:$n: column 'p0_Pa': 1e100 is outside \[0, 1e\+09\]" \
-    o.h5 seat-map -i bad.csv -o o.h5
+refused ellipse p0_Pa 1e100 c.csv seat-map o.h5 ': 1e100 is outside \[0, 1e\+09\]'
 expect 65 "^seat-map: bad.csv:$n: column 'p0_Pa'" - seat-map --ascii -i bad.csv
 grep -q 'nan\|inf' out.txt && { echo "FAIL: seat-map printed nan/inf"; fails=$((fails + 1)); }
 expect 65 "^seat-pipeline: bad.csv:$n: column 'p0_Pa'" o.h5 \
     seat-pipeline ingest -i bad.csv -o o.h5
-n=$(setcol segment mass_kg 1e300 s.csv bad.csv)
-expect 65 "^seat-forces: bad.csv:$n: column 'mass_kg': 1e300 is outside \[0, 300\]" \
-    o.csv seat-forces -i bad.csv -o o.csv
+refused segment mass_kg 1e300 s.csv seat-forces o.csv ': 1e300 is outside \[0, 300\]'
 printf '1,2\n3,1e160\n' > mx.csv
 expect 65 '^seat-frames: mx.csv:1: frame 1, pad 1, row 2, column 2: cell 1e\+160 is outside' \
     - seat-frames --pitch 0.01 mx.csv
@@ -28,29 +31,16 @@ expect 65 "^seat-frames: mx.csv:2: frame 1 row 2 column 2: '0x10' is not a numbe
 # negative or zero semi-axes, negative pressure and force
 for col in a_m b_m; do
     for v in -0.01 0; do
-        n=$(setcol ellipse $col $v c.csv bad.csv)
-        expect 65 "^seat-map: bad.csv:$n: column '$col': $v is outside \(0, 10\]" \
-            o.h5 seat-map -i bad.csv -o o.h5
+        refused ellipse $col $v c.csv seat-map o.h5 ": $v is outside \(0, 10\]"
     done
 done
-n=$(setcol ellipse p0_Pa -5 c.csv bad.csv)
-expect 65 "^seat-map: bad.csv:$n: column 'p0_Pa': -5 is outside" o.h5 \
-    seat-map -i bad.csv -o o.h5
-n=$(setcol ellipse F_N -1 c.csv bad.csv)
-expect 65 "^seat-map: bad.csv:$n: column 'F_N': -1 is outside" o.h5 \
-    seat-map -i bad.csv -o o.h5
+refused ellipse p0_Pa -5 c.csv seat-map o.h5 ': -5 is outside'
+refused ellipse F_N -1 c.csv seat-map o.h5 ': -1 is outside'
 # segment lengths, angles; force values into seat-contact
-n=$(setcol segment length_m 1e6 s.csv bad.csv)
-expect 65 "^seat-forces: bad.csv:$n: column 'length_m'" o.csv \
-    seat-forces -i bad.csv -o o.csv
-n=$(setcol segment joint_deg 1e5 s.csv bad.csv)
-expect 65 "^seat-forces: bad.csv:$n: column 'joint_deg'" o.csv \
-    seat-forces -i bad.csv -o o.csv
-n=$(setcol force fn_N 1e30 f.csv bad.csv)
-expect 65 "^seat-contact: bad.csv:$n: column 'fn_N': 1e30 is outside" o.csv \
-    seat-contact -i bad.csv -o o.csv
-n=$(setcol ellipse Es_Pa 1e20 c.csv bad.csv)
-expect 65 "^seat-map: bad.csv:$n: column 'Es_Pa'" o.h5 seat-map -i bad.csv -o o.h5
+refused segment length_m 1e6 s.csv seat-forces o.csv
+refused segment joint_deg 1e5 s.csv seat-forces o.csv
+refused force fn_N 1e30 f.csv seat-contact o.csv ': 1e30 is outside'
+refused ellipse Es_Pa 1e20 c.csv seat-map o.h5
 # a seat whose coefficients throw the surface beyond the scene
 { sed '/^c_/d' "$SEAT_DATASETS/seats/economy.csv"; echo 'c_0_1,1e300'; } > wild.csv
 expect 65 "^seat-contact: \./wild.csv: the surface's depth w is" o.csv \
@@ -71,12 +61,8 @@ for v in 0x10 inf nan 1e infinity 0x1p3 -inf 1e- --1 1.2.3 . 1,5 '"1 "'; do
 done
 # a quoted blank is part of the field and refused; blanks around an
 # unquoted field are CSV padding, which libcsv strips (the number reads)
-n=$(setcol segment mass_kg '" 5"' s.csv bad.csv)
-expect 65 "^seat-forces: bad.csv:$n: column 'mass_kg': ' 5' is not a number" \
-    o.csv seat-forces -i bad.csv -o o.csv
-n=$(setcol segment seg 0x7 s.csv bad.csv)
-expect 65 "^seat-forces: bad.csv:$n: column 'seg': '0x7' is not an integer" \
-    o.csv seat-forces -i bad.csv -o o.csv
+refused segment mass_kg '" 5"' s.csv seat-forces o.csv ": ' 5' is not a number"
+refused segment seg 0x7 s.csv seat-forces o.csv ": '0x7' is not an integer"
 # the forms a decimal may take all read
 for v in 12 12. .5e1 +1.2E+1 0012 ' 5' '5 '; do
     setcol segment mass_kg "$v" s.csv ok.csv >/dev/null
