@@ -31,24 +31,16 @@ static struct sns_layout *layout(void)
 static void real_file(const struct sns_layout *lay, const char *rel,
                       size_t frames, const double total[12])
 {
-    char buf[4096];
-    const char *path = recording_path(rel, buf, sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
-        return;
-    }
     struct sns_options o;
     sns_options_init(&o);
     o.layout = lay;
     o.label_col = 32;
-    struct sns_source *s = NULL;
-    struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, &o, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+    char path[4096];
+    struct sns_source *s =
+        open_recording(rel, &o, SNS_DISCRETE, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    CHECK(sns_format_of(s) == SNS_DISCRETE);
+    struct err e = ERR_INIT;
     CHECK(sns_skipped(s) == 1);
     CHECK(sns_n_frames(s) == frames);
     double sum[12] = {0};
@@ -97,14 +89,13 @@ static void bad_inputs(const struct sns_layout *lay)
     o.skip_lines = -1;
     char two[sizeof row * 2];
     snprintf(two, sizeof two, "%s%s", row, row);
-    CHECK(open_text(two, &o, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(two, &o, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_skipped(s) == 0 && sns_n_frames(s) == 2);
         CHECK(sns_read(s, 1, 1, &f, &e) == 0);
         CHECK(f->cells[0] == 13 && f->cells[11] == 24 && f->rows == 1);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
 }
 
@@ -120,16 +111,15 @@ static void matrix(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(good, &o, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(good, &o, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_n_frames(s) == 2);
         CHECK(sns_read(s, 1, 1, &f, &e) == 0);
         CHECK(f->rows == 2 && f->cols == 3 && f->cells[0] == 7 &&
               isnan(f->cells[4]) && f->line == 5 && f->units == SNS_KPA);
         CHECK(f->du_m == 0.01 && f->dv_m == 0.02);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
     CHECK(fails_at("1,2,3\n4,5,6\n\n7,8,9\n", &o, 4, "frame 2 is truncated"));
     CHECK(fails_at("1,2,3\n4,5,6\n\n7,8\n", &o, 4, "has 2 cells, the first"));

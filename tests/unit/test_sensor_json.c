@@ -18,23 +18,15 @@
 static void real_file(const char *rel, size_t rows, size_t cols,
                       const double sums[10], double first)
 {
-    char buf[4096];
-    const char *path = recording_path(rel, buf, sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
-        return;
-    }
     struct sns_options o;
     sns_options_init(&o);
     o.du_m = o.dv_m = 0.03;
-    struct sns_source *s = NULL;
-    struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, &o, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+    char path[4096];
+    struct sns_source *s =
+        open_recording(rel, &o, SNS_JSON, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    CHECK(sns_format_of(s) == SNS_JSON);
+    struct err e = ERR_INIT;
     CHECK(sns_n_frames(s) == 10);
     /* backwards, so every read seeks */
     for (size_t i = 10; i-- > 0;) {
@@ -67,13 +59,12 @@ static void bad_inputs(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(t, &o, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(t, &o, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_n_frames(s) == 1 && sns_read(s, 0, 1, &f, &e) == 0);
         CHECK(f->cells[3] == 4 && f->line == 2);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
     /* too few and too many readings; text in a number */
     snprintf(t, sizeof t, "%s\"s_readings\": [1, 2, 3]}}}", head);

@@ -26,21 +26,13 @@
  * Cells that read 0.000 are taken as unloaded (the vendor's threshold). */
 static void real_file(void)
 {
-    char buf[4096];
-    const char *path = recording_path(
-        "pressuRe_exports/inst/extdata/pliance_test.asc", buf, sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
+    char path[4096];
+    struct sns_source *s = open_recording(
+        "pressuRe_exports/inst/extdata/pliance_test.asc",
+        NULL, SNS_PLIANCE, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    struct sns_source *s = NULL;
     struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, NULL, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
-        return;
-    }
-    CHECK(sns_format_of(s) == SNS_PLIANCE);
     /* README: 281 pressure frames, 812 sensors in use */
     CHECK(sns_n_frames(s) == 281);
     CHECK(sns_n_pads(s) == 1);
@@ -152,11 +144,9 @@ static void small_file(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(text, NULL, &s, &fp, &e) == 0);
-    if (fp == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
+    s = open_text_ok(text, NULL, &fp);
+    if (s == NULL)
         return;
-    }
     CHECK(sns_format_of(s) == SNS_PLIANCE);
     CHECK(sns_n_frames(s) == 2);
     const struct sns_frame *f;
@@ -184,8 +174,7 @@ static void small_file(void)
     sns_frame_rec_fill(f, &r);
     CHECK(r.sum == 0 && isnan(r.cop_u_m) && isnan(f->vendor_cop_u_m));
     CHECK(f->vendor_load_N == 0);
-    sns_close(s);
-    fclose(fp);
+    close_text(s, fp);
 }
 
 static void bad_inputs(void)

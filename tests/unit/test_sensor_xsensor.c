@@ -53,22 +53,13 @@ static void check_pad(const struct sns_frame *f, struct worst *w)
 
 static void real_file(void)
 {
-    char buf[4096];
-    const char *path =
-        recording_path("pressuRe_exports/inst/extdata/xsensor_data.csv", buf,
-                    sizeof buf);
-    if (path == NULL) {
-        CHECK(!"the bundled recording is readable");
+    char path[4096];
+    struct sns_source *s = open_recording(
+        "pressuRe_exports/inst/extdata/xsensor_data.csv",
+        NULL, SNS_XSENSOR, path, sizeof path);
+    if (s == NULL)
         return;
-    }
-    struct sns_source *s = NULL;
     struct err e = ERR_INIT;
-    CHECK(sns_open(&s, path, NULL, &e) == 0);
-    if (s == NULL) {
-        printf("  %s:%ld: %s\n", e.file, e.line, e.msg);
-        return;
-    }
-    CHECK(sns_format_of(s) == SNS_XSENSOR);
     /* README: frames 1464-1564 (101), two pads of 31 x 11, 0.86 cm, mmHg */
     CHECK(sns_n_frames(s) == 101);
     CHECK(sns_n_pads(s) == 2);
@@ -131,15 +122,14 @@ static void bad_inputs(void)
     struct sns_source *s;
     FILE *fp;
     struct err e = ERR_INIT;
-    CHECK(open_text(good, NULL, &s, &fp, &e) == 0);
-    if (fp) {
+    s = open_text_ok(good, NULL, &fp);
+    if (s) {
         const struct sns_frame *f;
         CHECK(sns_n_frames(s) == 1 && sns_n_pads(s) == 1);
         CHECK(sns_read(s, 0, 1, &f, &e) == 0);
         CHECK(f->frame == 7 && f->cells[2] == 3 && f->cells[3] == 0);
         CHECK_NEAR(f->du_m, 0.0127, 1e-12, 0);
-        sns_close(s);
-        fclose(fp);
+        close_text(s, fp);
     }
     /* truncated: the file ends after one of two rows */
     CHECK(fails_at(HEAD PAD("2", "2") "1,0,,,\n", NULL, 11,
