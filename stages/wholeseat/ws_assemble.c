@@ -198,7 +198,7 @@ static void com(const struct seat_segment *g, double p[2])
 
 int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
                 const struct seat_case *c,
-                const struct seat_segment seg[SEAT_N_SEG],
+                const struct seat_segment seg[SEAT_N_SEG], int with_back,
                 struct ws_state *st, struct err *e)
 {
     double g[2], grav = p->gravity_m_per_s2;
@@ -236,6 +236,8 @@ int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
     struct ws_elem el[WS_MAX_ELEM];
     size_t n = ws_elements(s, c, seg, el);
     for (size_t k = 0; k < n; k++) {
+        if (el[k].surf == WS_BACK && !with_back)
+            continue; /* the free sitting of S13b: no backrest */
         const struct seat_segment *fs = &seg[el[k].frame_seg - 1];
         double ax[2], nn[2], C[2];
         ws_axes(fs, ax, nn);

@@ -56,10 +56,11 @@ size_t ws_elements(const struct ws_seat *s, const struct seat_case *c,
 
 /* Every load on the body in configuration seg: gravity, the patches
  * (clipped), back friction, the floor, and the pan's tangential reaction
- * closing the along-pan balance (eq S9-S12). */
+ * closing the along-pan balance (eq S9-S12); with_back 0 leaves the
+ * backrest and headrest out (the free sitting of eq S13b). */
 int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
                 const struct seat_case *c,
-                const struct seat_segment seg[SEAT_N_SEG],
+                const struct seat_segment seg[SEAT_N_SEG], int with_back,
                 struct ws_state *st, struct err *e);
 
 /* Resultant force and moment about (ox, oz) of the loads of segments

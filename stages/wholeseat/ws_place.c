@@ -29,6 +29,8 @@ struct place_ctx {
     struct err *e;
     int rc;
     double theta;    /* of the nested search */
+    double theta_u;  /* the upper body's turn about the hip (S13b) */
+    int with_back;   /* 0: the free sitting (S13b) */
     double sink_tol; /* its sink's tolerance, m */
 };
 
@@ -40,16 +42,18 @@ static void move(double hx, double hz, double th, double x0, double z0,
     *z = hz + s * dx + c * dz;
 }
 
-/* The configuration (z_h, theta) of seg0: rigid 3-9 about the hip, the
- * calf plumb under the knee, the foot level forward from the ankle. */
+/* The configuration (z_h, theta) of seg0: the thigh turned by theta and
+ * the upper body (4-9, rigid) by x->theta_u about the hip, the calf plumb
+ * under the knee, the foot level forward from the ankle. */
 static void configure(struct place_ctx *x, double zh, double th)
 {
     const struct seat_segment *h = &x->seg0[SEG_PELVIS - 1];
     double x0 = h->x0_m, z0 = h->z0_m, hx = x->s->hpoint_x_m;
     memcpy(x->seg, x->seg0, sizeof x->seg);
     for (int i = SEG_THIGH - 1; i < SEAT_N_SEG; i++) {
-        move(hx, zh, th, x0, z0, &x->seg[i].x0_m, &x->seg[i].z0_m);
-        move(hx, zh, th, x0, z0, &x->seg[i].x1_m, &x->seg[i].z1_m);
+        double t = i == SEG_THIGH - 1 ? th : x->theta_u;
+        move(hx, zh, t, x0, z0, &x->seg[i].x0_m, &x->seg[i].z0_m);
+        move(hx, zh, t, x0, z0, &x->seg[i].x1_m, &x->seg[i].z1_m);
     }
     double g[2], a = x->s->pan_angle_deg * UNIT_RAD_PER_DEG;
     ws_gravity_dir(x->s, g);
@@ -68,15 +72,19 @@ static void configure(struct place_ctx *x, double zh, double th)
 static int eval(struct place_ctx *x, double zh, double th, double f[2])
 {
     configure(x, zh, th);
-    int rc = ws_assemble(x->p, x->s, x->c, x->seg, &x->st, x->e);
+    int rc = ws_assemble(x->p, x->s, x->c, x->seg, x->with_back, &x->st, x->e);
     if (rc != 0) {
         x->rc = rc;
         return rc;
     }
-    double F[2], M;
+    /* the pan-normal force of the whole body and the moment about the
+     * hip of the loads on the thigh and the lower legs (the hip a pin,
+     * S13b) */
+    double F[2], M, Fu[2], Mu;
     ws_sum(&x->st, 1, x->s->hpoint_x_m, zh, F, &M);
+    ws_sum(&x->st, SEG_PELVIS, x->s->hpoint_x_m, zh, Fu, &Mu);
     f[0] = F[1] / x->st.weight_N;
-    f[1] = M / (x->st.weight_N * x->c->stature_m);
+    f[1] = (M - Mu) / (x->st.weight_N * x->c->stature_m);
     return 0;
 }
 
@@ -273,10 +281,18 @@ static int hybrids(struct place_ctx *x, double *zh, double *th, double r[2],
 /* The placement: a bracket of the rotation, GSL hybrids from its secant;
  * should hybrids stall, the nested Brent search to the end, hybrids
  * again from there. */
-static int solve(struct place_ctx *x, double *zh, double *th)
+static int solve_lower(struct place_ctx *x, double *zh, double *th,
+                       int warm)
 {
     double r[2], f0[2];
     int st = 0;
+    if (warm) { /* from the previous turn of the upper body */
+        int ok = hybrids(x, zh, th, r, &st, x->e);
+        if (ok < 0 || x->rc != 0)
+            return ok < 0 ? ERR_NOMEM : x->rc;
+        if (ok)
+            return 0;
+    }
     for (int exact = 0; exact <= 1; exact++) {
         int rc = first_guess(x, exact, zh, th);
         if (rc != 0)
@@ -294,6 +310,96 @@ static int solve(struct place_ctx *x, double *zh, double *th)
     return err_set(x->e, ERR_MODEL, "no balanced placement on the seat "
                    "(GSL hybrids: %s; residual %g of the weight, %g of "
                    "weight x stature)", gsl_strerror(st), r[0], r[1]);
+}
+
+/* eq S13b: the moment about the hip of the loads on the upper body (4-9)
+ * with the thigh and the sink balanced for the upper body's turn tu, of
+ * weight x stature; the hip is a pin (no muscle moment), so the upper
+ * body's balance is this moment's root. */
+struct upper {
+    struct place_ctx *x;
+    double zh, th; /* the last balanced thigh and sink (a warm start) */
+    int have;
+};
+
+static double upper_f(double tu, void *vp)
+{
+    struct upper *u = vp;
+    struct place_ctx *x = u->x;
+    double zh = u->zh, th = u->th, f[2], F[2], M;
+    x->theta_u = tu;
+    if (solve_lower(x, &zh, &th, u->have) != 0 || eval(x, zh, th, f) != 0)
+        return NAN;
+    u->zh = zh;
+    u->th = th;
+    u->have = 1;
+    ws_sum(&x->st, SEG_PELVIS, x->s->hpoint_x_m, zh, F, &M);
+    return M / (x->st.weight_N * x->c->stature_m);
+}
+
+/* The upper body's turn from tu0: in 2.5 deg steps to the first sign
+ * change of its moment about the hip within 60 deg, then Brent; the thigh
+ * and sink balanced at each step (S13).  fall 1: only the way the
+ * unbalanced moment turns it (a body falls back onto a backrest behind
+ * it, forward off one pressing it); 0: the nearest either way. */
+static int solve_upper(struct place_ctx *x, double tu0, int fall, double *tu,
+                       double *zh, double *th)
+{
+    struct upper u = {x, 0, 0, 0};
+    gsl_function fn = {upper_f, &u};
+    double g0 = upper_f(tu0, &u), step = WS_STEP_DEG * UNIT_RAD_PER_DEG;
+    double lim = WS_TURN_MAX_DEG * UNIT_RAD_PER_DEG;
+    if (x->rc != 0 || !isfinite(g0))
+        return x->rc != 0 ? x->rc : ERR_MODEL;
+    *tu = tu0;
+    int found = fabs(g0) < WS_TOL;
+    double a = tu0, b = tu0;
+    for (double k = 1; !found && k * step <= lim + 1e-12; k++)
+        for (int sgn = 1; sgn >= -1 && !found; sgn -= 2) {
+            double dir = (g0 > 0 ? 1 : -1) * sgn;
+            if (fall && sgn < 0)
+                continue;
+            double t1 = tu0 + dir * (k - 1) * step, t2 = tu0 + dir * k * step;
+            double g1 = k == 1 ? g0 : upper_f(t1, &u), g2 = upper_f(t2, &u);
+            if (x->rc != 0 || !isfinite(g1) || !isfinite(g2))
+                return x->rc != 0 ? x->rc : ERR_MODEL;
+            if (g1 * g2 <= 0) {
+                a = fmin(t1, t2);
+                b = fmax(t1, t2);
+                found = 2;
+            }
+        }
+    if (!found)
+        return err_set(x->e, ERR_MODEL, "the seat cannot balance the body: "
+                       "no turn of the upper body within %g deg of the "
+                       "posture balances it about the hip", WS_TURN_MAX_DEG);
+    if (found == 2) {
+        int rc = brent(&fn, a, b, 1e-10, tu, x,
+                       "the upper body's moment about the hip");
+        if (rc != 0)
+            return rc;
+    }
+    x->theta_u = *tu;
+    *zh = u.zh;
+    *th = u.th;
+    return solve_lower(x, zh, th, u.have);
+}
+
+/* eq S13b: the free sitting at the posture (no backrest: the upper body
+ * balanced over the ischial tuberosities, from the plumb reference of
+ * S13a, the nearest balance either way), then the trunk reclined from it
+ * by the recline beyond upright and, with the backrest, turned the way
+ * its moment turns it to the first balance. */
+static int solve_body(struct place_ctx *x, double *zh, double *th)
+{
+    double tu_free, tu;
+    x->with_back = 0;
+    int rc = solve_upper(x, 0, 0, &tu_free, zh, th);
+    x->with_back = 1;
+    if (rc != 0)
+        return rc;
+    double tu0 = tu_free + (x->c->recline_deg - 90) * UNIT_RAD_PER_DEG;
+    return solve_upper(x, tu0, 1, &tu, zh, th);
 }
 
 static const char *surf_name(int surf)
@@ -325,6 +431,75 @@ static void mark(const struct ws_seat *s, const struct seat_case *c,
     }
 }
 
+static void segment_com(const struct seat_segment *g, double q[2])
+{
+    double e[2], n[2];
+    ws_axes(g, e, n);
+    q[0] = g->x0_m + g->com_m * e[0];
+    q[1] = g->z0_m + g->com_m * e[1];
+}
+
+/* eq S13a, the start of the free sitting (S13b): the upper body
+ * (segments 4-9, seg_build's shape) turned about the hip so that its
+ * centre of mass is plumb over the ischial tuberosities (the lowest point
+ * of the buttock sphere, eq S4): the "middle" sitting position (Harrison
+ * et al. 1999, after Schoberth 1962).  The point P = H + R(beta) d (H the
+ * hip, d the centre of mass from it) on the vertical T + s w through the
+ * tuberosities T (w = -g): |T + s w - H| = |d|, the root above T.
+ * Returns beta (positive turns backward, as theta of S13). */
+static double reference_pitch(const struct ws_seat *s,
+                              const struct seat_case *c,
+                              struct seat_segment seg[SEAT_N_SEG])
+{
+    struct ws_elem el[WS_MAX_ELEM];
+    size_t n_el = ws_elements(s, c, seg, el);
+    const struct seat_segment *h = &seg[SEG_PELVIS - 1];
+    double H[2] = {h->x0_m, h->z0_m}, g[2], d[2] = {0, 0}, m = 0;
+    for (int i = SEG_PELVIS - 1; i < SEAT_N_SEG; i++) {
+        double q[2];
+        segment_com(&seg[i], q);
+        d[0] += seg[i].mass_kg * (q[0] - H[0]);
+        d[1] += seg[i].mass_kg * (q[1] - H[1]);
+        m += seg[i].mass_kg;
+    }
+    if (n_el == 0 || el[0].seg != SEG_PELVIS || !(m > 0))
+        return 0;
+    d[0] /= m;
+    d[1] /= m;
+    ws_gravity_dir(s, g);
+    double ax[2], nn[2];
+    const struct seat_segment *fs = &seg[el[0].frame_seg - 1];
+    ws_axes(fs, ax, nn);
+    double T[2] = {fs->x0_m + el[0].alpha * ax[0] + el[0].beta * nn[0] +
+                       el[0].Rs * g[0],
+                   fs->z0_m + el[0].alpha * ax[1] + el[0].beta * nn[1] +
+                       el[0].Rs * g[1]};
+    double w[2] = {-g[0], -g[1]}; /* up */
+    double q[2] = {T[0] - H[0], T[1] - H[1]};
+    double wq = w[0] * q[0] + w[1] * q[1];
+    double disc = wq * wq - (q[0] * q[0] + q[1] * q[1]) +
+                  (d[0] * d[0] + d[1] * d[1]);
+    if (!(disc >= 0))
+        return 0; /* the centre of mass cannot reach the line */
+    double sr = -wq + sqrt(disc);
+    double P[2] = {q[0] + sr * w[0], q[1] + sr * w[1]}; /* from H */
+    return atan2(d[0] * P[1] - d[1] * P[0], d[0] * P[0] + d[1] * P[1]);
+}
+
+/* Turn segments 4-9 about the hip by beta (the hip's angle, theta3 of the
+ * thigh's record, with them). */
+static void pitch_upper_body(struct seat_segment seg[SEAT_N_SEG], double beta)
+{
+    const struct seat_segment *h = &seg[SEG_PELVIS - 1];
+    double hx = h->x0_m, hz = h->z0_m;
+    for (int i = SEG_PELVIS - 1; i < SEAT_N_SEG; i++) {
+        move(hx, hz, beta, hx, hz, &seg[i].x0_m, &seg[i].z0_m);
+        move(hx, hz, beta, hx, hz, &seg[i].x1_m, &seg[i].z1_m);
+    }
+    double j = seg[SEG_THIGH - 1].joint_deg + beta * UNIT_DEG_PER_RAD;
+    seg[SEG_THIGH - 1].joint_deg = remainder(j, 360.0) + 0.0;
+}
+
 int ws_place(const struct ws_params *p, const struct ws_seat *s,
              const struct seat_case *c, struct seat_segment seg[SEAT_N_SEG],
              struct err *e)
@@ -339,15 +514,23 @@ int ws_place(const struct ws_params *p, const struct ws_seat *s,
     x.p = p;
     x.s = s;
     x.c = c;
-    x.seg0 = seg;
+    struct seat_segment ref[SEAT_N_SEG];
+    memcpy(ref, seg, sizeof ref);
+    pitch_upper_body(ref, reference_pitch(s, c, ref));
+    x.seg0 = ref;
     x.e = e;
+    x.with_back = 1;
     x.sink_tol = 1e-7; /* the search; the start is then sunk to 1e-11 */
     double zh = 0, th = 0;
-    if ((rc = solve(&x, &zh, &th)) != 0)
+    if ((rc = solve_body(&x, &zh, &th)) != 0)
         return rc;
     double f[2];
     if ((rc = eval(&x, zh, th, f)) != 0)
         return rc;
+    /* the hip's angle (theta3, the thigh's record) after both turns */
+    double j = x.seg[SEG_THIGH - 1].joint_deg +
+               (x.theta_u - th) * UNIT_DEG_PER_RAD;
+    x.seg[SEG_THIGH - 1].joint_deg = remainder(j, 360.0) + 0.0;
     mark(s, c, &x.st, x.seg);
     memcpy(seg, x.seg, sizeof x.seg);
     return 0;

@@ -96,7 +96,7 @@ int ws_solve(const struct ws_params *p, const struct ws_seat *s,
     struct ws_state *st = calloc(1, sizeof *st);
     if (st == NULL)
         return err_set(e, ERR_NOMEM, "whole-seat state");
-    if ((rc = ws_assemble(p, s, c, seg, st, e)) == 0) {
+    if ((rc = ws_assemble(p, s, c, seg, 1, st, e)) == 0) {
         double g[2];
         ws_gravity_dir(s, g);
         if (frc != NULL)

@@ -191,42 +191,58 @@ static void balance_sweep(void)
                 CHECK(bal.back_N + bal.pan_N + bal.floor_N >=
                       bal.weight_N * (1 - 1e-6));
                 CHECK_NEAR(bal.weight_N, c.mass_kg * 9.80665, 1e-9, 0);
+                /* eq S13b: the hip is a pin, the joint reaction at the
+                 * pelvis's lower joint carries no moment */
+                CHECK(fabs(frc[SEG_PELVIS - 1].joint_moment_Nm) <=
+                      1e-6 * bal.weight_N * c.stature_m);
             }
 }
 
 static double back_share(const struct ws_seat *s, const char *posture,
-                         double recline)
+                         double recline, size_t body)
 {
     struct seat_case c;
     struct seat_segment seg[SEAT_N_SEG];
     struct seat_force frc[SEAT_N_SEG];
     struct seat_balance bal;
-    a_case(&c, posture, recline, &M.bodies[0]);
+    a_case(&c, posture, recline, &M.bodies[body]);
     if (solve_case(s, &c, seg, frc, &bal) != 0)
         return NAN;
     return bal.back_N / bal.weight_N;
 }
 
-/* Contacts are found, not declared: the upright (erected) body on the
- * economy seat leans lightly on the backrest at 90 deg; with the backrest
- * 5 cm further back (the H-point 5 cm further from the hinge, the pan 5
- * cm deeper) nothing touches it.  The back's share rises with recline. */
+/* Contacts are found, not declared (issue 13's checks).  At upright the
+ * sitter sits free (eq S13b: the upper body balanced over the ischial
+ * tuberosities with the hip a pin, Harrison et al. 1999's middle sitting
+ * position): a backrest 5 cm further back (the H-point 5 cm further from
+ * the hinge, the pan 5 cm deeper) is not touched at all, for every named
+ * body and posture; on the economy seat the back may be touched only
+ * where the free-sitting geometry reaches it, so its share stays below
+ * 0.05 (a balanced trunk needs no support: any load there is a
+ * penetration of a few millimetres, not the trunk's weight).  The share
+ * never falls as the backrest reclines from 90 to 180 deg by 5: the
+ * trunk reclines with it (S13b), its centre of mass moving further
+ * behind the tuberosities, so the backrest must carry more of it. */
 static void contacts_found(void)
 {
     struct ws_seat far = ECONOMY;
     far.hpoint_x_m += 0.05;
     far.pan_depth_m += 0.05;
-    double near90 = back_share(&ECONOMY, "erected", 90);
-    CHECK(near90 > 0 && near90 < 0.10);
-    CHECK(back_share(&far, "erected", 90) == 0);
     static const char *const post[] = {"normal", "erected", "slouched"};
-    for (int k = 0; k < 3; k++) {
-        double s90 = back_share(&ECONOMY, post[k], 90);
-        double s135 = back_share(&ECONOMY, post[k], 135);
-        double s180 = back_share(&ECONOMY, post[k], 180);
-        CHECK(s90 < s135 && s135 < s180);
-        CHECK(s90 < 0.25);
-    }
+    for (size_t b = 0; b < M.n_bodies; b++)
+        for (int k = 0; k < 3; k++) {
+            CHECK(back_share(&far, post[k], 90, b) == 0);
+            double prev = back_share(&ECONOMY, post[k], 90, b);
+            CHECK(prev >= 0 && prev < 0.05);
+            for (double r = 95; r <= 180; r += 5) {
+                double sh = back_share(&ECONOMY, post[k], r, b);
+                if (!(sh >= prev))
+                    printf("%s %s: share %g at %g deg after %g\n",
+                           M.bodies[b].name, post[k], sh, r, prev);
+                CHECK(sh >= prev);
+                prev = sh;
+            }
+        }
 }
 
 /* The joint reactions balance each part: the hip's (on the pelvis) and
