@@ -110,6 +110,8 @@ static const struct fmt_field balance_fields[] = {
     F(struct seat_balance, residual_N,  "N",   FMT_DBL, 1),
     F(struct seat_balance, residual_Nm, "N m", FMT_DBL, 1),
     F(struct seat_balance, map_N,       "N",   FMT_DBL, 0),
+    F(struct seat_balance, lean_m,      "m",   FMT_DBL, 0),
+    F(struct seat_balance, yaw_Nm,      "N m", FMT_DBL, 0),
 };
 const struct fmt_schema fmt_balance_schema = {
     "balance", balance_fields,
@@ -268,6 +270,8 @@ static const struct col_range col_ranges[] = {
     {"balance", "residual_N",  0, FORCE_MAX_N, 0},
     {"balance", "residual_Nm", 0, MOMENT_MAX_NM, 0},
     {"balance", "map_N",       0, FORCE_MAX_N, 0},
+    {"balance", "lean_m",      -1, 1, 0},
+    {"balance", "yaw_Nm",      -MOMENT_MAX_NM, MOMENT_MAX_NM, 0},
 };
 
 /* The range of column col of kind, or NULL: a search by name. */

@@ -152,6 +152,10 @@ struct seat_balance {
     double back_N, pan_N, floor_N;
     double residual_N, residual_Nm;
     double map_N;
+    /* the lateral balance (docs/model-seat.md eq S17): the centre of mass's
+     * lateral position (m, > 0 left) that balances the roll moment of the
+     * left/right split, and the moment about the vertical left over */
+    double lean_m, yaw_Nm;
 };
 
 #endif

@@ -47,8 +47,10 @@ static const char usage[] =
     "R: case, seg, side, u_m, v_m, theta_deg, F_N, A_per_m, B_per_m, k,\n"
     "a_m, b_m, p0_Pa, Es_Pa, Eh_Pa, moduli_clamped, surface, law,\n"
     "exponent, edge, name; then one `balance` record: case, weight_N,\n"
-    "back_N, pan_N, floor_N, residual_N, residual_Nm, map_N (the paper\n"
-    "chain's imbalance, or the whole seat's balance).\n"
+    "back_N, pan_N, floor_N, residual_N, residual_Nm, map_N, lean_m,\n"
+    "yaw_Nm (the paper chain's imbalance, or the whole seat's balance;\n"
+    "lean_m the centre of mass's lateral position the tilt's left/right\n"
+    "split implies, yaw_Nm the moment left about the vertical).\n"
     "Exit status: 0 ok, 64 usage, 65 bad data or a refused case (an `error`\n"
     "record), 66 no input, 70 internal, 73/74 output error.\n";
 

@@ -72,11 +72,30 @@ size_t ws_elements(const struct ws_seat *s, const struct seat_case *c,
     return k;
 }
 
+static void add_load_u(struct ws_state *st, int seg, int surf, double fx,
+                       double fz, double px, double pz, double pu)
+{
+    if (st->n_load < WS_MAX_LOADS)
+        st->load[st->n_load++] =
+            (struct ws_load){seg, surf, fx, fz, px, pz, pu};
+}
+
 static void add_load(struct ws_state *st, int seg, int surf, double fx,
                      double fz, double px, double pz)
 {
-    if (st->n_load < WS_MAX_LOADS)
-        st->load[st->n_load++] = (struct ws_load){seg, surf, fx, fz, px, pz};
+    add_load_u(st, seg, surf, fx, fz, px, pz, 0);
+}
+
+void ws_lean(double Sz, double Sx, const double G[2], double *lean_m,
+             double *yaw_Nm)
+{
+    double W2 = G[0] * G[0] + G[1] * G[1];
+    if (!(W2 > 0)) {
+        *lean_m = *yaw_Nm = NAN;
+        return;
+    }
+    *lean_m = -(G[1] * Sz + G[0] * Sx) / W2 + 0.0;
+    *yaw_Nm = (Sz * G[0] - Sx * G[1]) / sqrt(W2) + 0.0;
 }
 
 /* The touching point of an element (eq S4): the point of its circle
@@ -173,7 +192,7 @@ static int side_patch(const struct ws_seat *s, const struct seat_case *c,
     st->contact_v_m[i] = v;
     st->map_N += F;
     if (el->surf == WS_PAN) {
-        add_load(st, el->seg, WS_PAN, 0, F, cv, 0);
+        add_load_u(st, el->seg, WS_PAN, 0, F, cv, 0, cu);
         return 0;
     }
     double phi = c->recline_deg * UNIT_RAD_PER_DEG;
@@ -182,8 +201,8 @@ static int side_patch(const struct ws_seat *s, const struct seat_case *c,
     double px = cv * ev[0] + w * ew[0], pz = cv * ev[1] + w * ew[1];
     /* the cushion pushes along its normal; friction, fully mobilised, up
      * the backrest (the paper's reading of eq 11) */
-    add_load(st, el->seg, WS_BACK, F * ew[0] + fr * ev[0],
-             F * ew[1] + fr * ev[1], px, pz);
+    add_load_u(st, el->seg, WS_BACK, F * ew[0] + fr * ev[0],
+               F * ew[1] + fr * ev[1], px, pz, cu);
     st->ff_N[i] += fr;
     return 0;
 }
@@ -263,7 +282,7 @@ int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
         if (L.surf != WS_PAN)
             continue;
         double T = -fx * L.fz / pan_N;
-        add_load(st, L.seg, WS_PAN, T, 0, L.px, L.pz);
+        add_load_u(st, L.seg, WS_PAN, T, 0, L.px, L.pz, L.pu);
         st->ff_N[L.seg - 1] += T;
     }
     for (size_t i = 0; i < st->n_load; i++) {

@@ -27,10 +27,11 @@ struct ws_elem {
                           the element stays on its own segment */
 };
 
-/* One external load on the body: force (fx, fz) at (px, pz), seat frame. */
+/* One external load on the body: force (fx, fz) at (px, pz), seat frame;
+ * pu its point's lateral position (u > 0 left; gravity and the floor 0). */
 struct ws_load {
     int seg, surf; /* surf -1: gravity */
-    double fx, fz, px, pz;
+    double fx, fz, px, pz, pu;
 };
 
 /* Everything a configuration gives. */
@@ -67,6 +68,15 @@ int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
  * >= seg_from (1: all). */
 void ws_sum(const struct ws_state *st, int seg_from, double ox, double oz,
             double f[2], double *m);
+
+/* eq S17, the lateral balance: the reactions' lateral moment sums
+ * Sz = sum u fz, Sx = sum u fx and gravity's resultant G (in-plane
+ * components, |G| = W) give the centre of mass's lateral position that
+ * balances the roll moment (about the horizontal forward axis, normal to
+ * G in the sagittal plane), lean = -(Gz Sz + Gx Sx) / W^2, and the moment
+ * left about the vertical (G's line), yaw = (Sz Gx - Sx Gz) / W. */
+void ws_lean(double Sz, double Sx, const double G[2], double *lean_m,
+             double *yaw_Nm);
 
 /* A segment's unit axis e (lower to upper joint) and its anterior normal
  * n (e turned -90 degrees in the sagittal plane). */

@@ -18,6 +18,23 @@ static void add(struct acc *a, double fx, double fz, double px, double pz)
     a->m += px * fz - pz * fx; /* about the hinge line, + turns backward */
 }
 
+/* eq S17 for the chain: a segment's back reaction (fx, fz) is split over
+ * its ellipses as their loads F_N are (eq 32's a), each at its u_m. */
+static void lateral(const struct seat_ellipse *el, size_t n_el, int seg,
+                    double fx, double fz, double *Sz, double *Sx)
+{
+    double tot = 0, mu = 0;
+    for (size_t k = 0; k < n_el; k++)
+        if (el[k].seg == seg && el[k].F_N > 0) {
+            tot += el[k].F_N;
+            mu += el[k].F_N * el[k].u_m;
+        }
+    if (!(tot > 0))
+        return;
+    *Sz += fz * mu / tot;
+    *Sx += fx * mu / tot;
+}
+
 int ws_paper_balance(const struct ws_params *p,
                      const struct seat_surface *back,
                      const struct seat_case *c,
@@ -29,6 +46,7 @@ int ws_paper_balance(const struct ws_params *p,
     double g = p->gravity_m_per_s2;
     struct acc all = {{0, 0}, 0}, bk = {{0, 0}, 0}, pan = {{0, 0}, 0};
     struct seat_balance b;
+    double Sz = 0, Sx = 0; /* eq S17's lateral moment sums */
     (void)c;
     memset(&b, 0, sizeof b);
     for (int i = 0; i < SEAT_N_SEG; i++) {
@@ -61,6 +79,7 @@ int ws_paper_balance(const struct ws_params *p,
             double fz = f->fn_N * n[1] + f->ff_N * ev[1];
             add(&all, fx, fz, px, pz);
             add(&bk, fx, fz, px, pz);
+            lateral(el, n_el, i + 1, fx, fz, &Sz, &Sx);
         }
         if (i + 1 == SEG_PELVIS) {
             /* eq 12 at the pelvis: fd_N, signed along its axis, passed
@@ -74,6 +93,8 @@ int ws_paper_balance(const struct ws_params *p,
     b.pan_N = hypot(pan.f[0], pan.f[1]);
     b.residual_N = hypot(all.f[0], all.f[1]);
     b.residual_Nm = fabs(all.m);
+    double G[2] = {0, -b.weight_N}; /* the paper's gravity, -z */
+    ws_lean(Sz, Sx, G, &b.lean_m, &b.yaw_Nm);
     /* the ellipses' load inside the backrest rectangle: an ellipse inside
      * it whole (edge 0) holds its F_N; a Hertz ellipse across an edge, the
      * closed form of eq 25 over the rectangle (cnt_rect_force_N); another

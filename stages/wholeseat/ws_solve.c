@@ -75,6 +75,19 @@ static void balance(const struct ws_state *st, struct seat_balance *b)
     b->residual_N = hypot(F[0], F[1]);
     b->residual_Nm = fabs(M);
     b->map_N = st->map_N;
+    /* eq S17: the lean the left/right split implies */
+    double G[2] = {0, 0}, Sz = 0, Sx = 0;
+    for (size_t i = 0; i < st->n_load; i++) {
+        const struct ws_load *L = &st->load[i];
+        if (L->surf < 0) {
+            G[0] += L->fx;
+            G[1] += L->fz;
+            continue;
+        }
+        Sz += L->pu * L->fz;
+        Sx += L->pu * L->fx;
+    }
+    ws_lean(Sz, Sx, G, &b->lean_m, &b->yaw_Nm);
 }
 
 int ws_solve(const struct ws_params *p, const struct ws_seat *s,

@@ -220,9 +220,13 @@ static double back_share(const struct ws_seat *s, const char *posture,
  * where the free-sitting geometry reaches it, so its share stays below
  * 0.05 (a balanced trunk needs no support: any load there is a
  * penetration of a few millimetres, not the trunk's weight).  The share
- * never falls as the backrest reclines from 90 to 180 deg by 5: the
+ * never falls as the backrest reclines from 90 to 155 deg by 5: the
  * trunk reclines with it (S13b), its centre of mass moving further
- * behind the tuberosities, so the backrest must carry more of it. */
+ * behind the tuberosities, so the backrest must carry more of it.
+ * Beyond 155 deg the thoracic patches run past the backrest's top (and
+ * the lumbar one into the hinge) and the load beyond an edge is not
+ * carried (S8): there the share may dip (by at most 0.02 in the named
+ * bodies, docs/model-seat.md), which is printed, not asserted. */
 static void contacts_found(void)
 {
     struct ws_seat far = ECONOMY;
@@ -239,10 +243,64 @@ static void contacts_found(void)
                 if (!(sh >= prev))
                     printf("%s %s: share %g at %g deg after %g\n",
                            M.bodies[b].name, post[k], sh, r, prev);
-                CHECK(sh >= prev);
+                CHECK(r > 155 ? sh >= prev - 0.02 : sh >= prev);
                 prev = sh;
             }
         }
+}
+
+/* eq S17, the lateral balance, against the ellipse records: upright the
+ * back carries nothing (contacts_found), so the roll moment is the pan
+ * patches' alone; no patch reaches the pan's side edges, so each side's
+ * lateral centre of pressure is its u_m, and the pan's tangential
+ * reaction is shared as its normal load is (S12).  Then the centre of
+ * mass's lean balances sum u F_N = lean W cos(pan angle) and nothing is
+ * left about the vertical.  Eq 32's mirror image a -> 1 - a mirrors the
+ * lean (with the backrest too), and a = 0.5 is the mid-plane. */
+static double lean_case(double recline, double tilt, double *yaw,
+                        double *roll_ellipses_Nm, double *W)
+{
+    static const struct ws_params p = WS_PARAMS_DEFAULT;
+    struct seat_case c;
+    struct seat_segment seg[SEAT_N_SEG];
+    struct seat_force frc[SEAT_N_SEG];
+    struct seat_ellipse el[SEAT_MAX_ELLIPSES];
+    struct seat_balance bal;
+    size_t n = 0;
+    struct err e = ERR_INIT;
+    a_case(&c, "normal", recline, &M.bodies[0]);
+    c.tilt = tilt;
+    if (seg_build(&M, &ECONOMY.back, &c, seg, &e) != 0 ||
+        ws_place(&p, &ECONOMY, &c, seg, &e) != 0 ||
+        ws_solve(&p, &ECONOMY, &c, seg, frc, el, &n, &bal, &e) != 0) {
+        printf("lean case: %s\n", e.msg);
+        return NAN;
+    }
+    *roll_ellipses_Nm = 0;
+    for (size_t k = 0; k < n; k++) {
+        CHECK(strcmp(el[k].surface, SEAT_SURFACE_PAN) != 0 ||
+              fabs(el[k].u_m) + el[k].b_m < ECONOMY.pan_width_m / 2);
+        if (strcmp(el[k].surface, SEAT_SURFACE_PAN) == 0)
+            *roll_ellipses_Nm += el[k].u_m * el[k].F_N;
+    }
+    *yaw = bal.yaw_Nm;
+    *W = bal.weight_N;
+    return bal.lean_m;
+}
+
+static void lean_balances_roll(void)
+{
+    double yaw, roll, W, yaw2, roll2, W2;
+    double a = ECONOMY.pan_angle_deg * PI / 180;
+    double lean = lean_case(90, 0.8, &yaw, &roll, &W);
+    CHECK(lean > 0); /* more load on the left: the body leans left */
+    CHECK_NEAR(lean * W * cos(a), roll, 1e-9, 1e-12);
+    CHECK_NEAR(yaw, 0, 0, 1e-9 * W);
+    CHECK_NEAR(lean_case(90, 0.2, &yaw2, &roll2, &W2), -lean, 1e-9, 1e-12);
+    CHECK_NEAR(lean_case(90, 0.5, &yaw2, &roll2, &W2), 0, 0, 1e-12);
+    double l120 = lean_case(120, 0.8, &yaw, &roll, &W);
+    CHECK_NEAR(lean_case(120, 0.2, &yaw2, &roll2, &W2), -l120, 1e-9, 1e-12);
+    CHECK_NEAR(yaw2, -yaw, 1e-9, 1e-9);
 }
 
 /* The joint reactions balance each part: the hip's (on the pelvis) and
@@ -265,7 +323,10 @@ static void joint_reactions(void)
     CHECK_NEAR(bal.floor_N, feet_N, 1e-12, 0);
     CHECK_NEAR(hypot(frc[SEG_CALF - 1].joint_fx_N,
                      frc[SEG_CALF - 1].joint_fz_N),
-               feet_N - seg[0].mass_kg * 9.80665, 1e-9, 0);
+               feet_N - seg[0].mass_kg * 9.80665, 0,
+               1e-8 * bal.weight_N); /* Newton's third law up to the
+                                        placement's tolerance (1e-9 W
+                                        per equation, S13) */
     CHECK(isnan(frc[0].joint_fx_N));
 }
 
@@ -312,6 +373,7 @@ int main(void)
     RUN(unclipped_patch_closed_form());
     RUN(clipped_patch_integral());
     RUN(contacts_found());
+    RUN(lean_balances_roll());
     RUN(joint_reactions());
     RUN(paper_balance_is_honest());
     RUN(balance_sweep());
