@@ -1,7 +1,8 @@
 /* wholeseat.h - the whole-seat model (`--model seat`, docs/model-seat.md):
  * a seat pan, a backrest with its headrest and the floor; the body of
- * seg_build placed on the seat as one rigid body (sink normal to the pan,
- * rotation about the hip) so that unilateral Winkler foam contacts, the
+ * seg_build placed on the seat as two rigid parts pinned at the hip (sink
+ * normal to the pan, the thigh's and the upper body's rotations about the
+ * hip, eq S13-S13b) so that unilateral Winkler foam contacts, the
  * back's friction and gravity balance; joint reactions by sectioning; the
  * whole-body balance record.  Pure computation (no I/O): the seat is
  * loaded by formats/ws_seat_data.h. */
@@ -16,8 +17,9 @@
 #include "ws_seat.h"
 
 /* Segment stage: move seg_build's body (seg, backrest frame of the paper)
- * onto the seat: hip at the H-point, sink normal to the pan and rotation
- * about the hip solved for balance (GSL multiroot); each segment's contact,
+ * onto the seat: hip at the H-point, sink normal to the pan and the
+ * thigh's and upper body's rotations about the hip solved for balance (GSL
+ * multiroot and Brent, eq S13-S13b); each segment's contact,
  * contact point and surface flags found from the geometry.  seg is
  * rewritten in place in the seat frame. */
 int ws_place(const struct ws_params *p, const struct ws_seat *s,

@@ -1,8 +1,12 @@
 /* ws_place.c - the body's placement on the seat (docs/model-seat.md eq
- * S13): segments 3-9 keep the posture's shape, the hip sits at the H-point
- * along the pan; the sink z_h (the hip's height above the pan's top) and
- * the rotation theta about the hip are solved with GSL's hybrids so that
- * the pan-normal force and the moment about the hip balance.  The lower
+ * S13-S13b): the thigh and the upper body (segments 4-9 in the posture's
+ * shape) joined by a pin at the hip, which sits at the H-point along the
+ * pan; the sink z_h (the hip's height above the pan's top) and the
+ * thigh's rotation theta are solved with GSL's hybrids so that the
+ * pan-normal force and the thigh's moment about the hip balance, the upper
+ * body's rotation theta_u by Brent so that its own moment about the hip
+ * does: first free of the backrest (the sitter over the ischial
+ * tuberosities), then reclined from there with the backrest.  The lower
  * legs hang from the knee, plumb. */
 #include <math.h>
 #include <stdio.h>
