@@ -357,21 +357,20 @@ static int solve_upper(struct place_ctx *x, double tu0, int fall, double *tu,
         return x->rc != 0 ? x->rc : ERR_MODEL;
     *tu = tu0;
     int found = fabs(g0) < WS_TOL;
-    double a = tu0, b = tu0;
+    double a = tu0, b = tu0, gp[2] = {g0, g0}; /* the last step each way */
     for (double k = 1; !found && k * step <= lim + 1e-12; k++)
-        for (int sgn = 1; sgn >= -1 && !found; sgn -= 2) {
-            double dir = (g0 > 0 ? 1 : -1) * sgn;
-            if (fall && sgn < 0)
-                continue;
+        for (int w = 0; w <= (fall ? 0 : 1) && !found; w++) {
+            double dir = (g0 > 0 ? 1 : -1) * (w == 0 ? 1 : -1);
             double t1 = tu0 + dir * (k - 1) * step, t2 = tu0 + dir * k * step;
-            double g1 = k == 1 ? g0 : upper_f(t1, &u), g2 = upper_f(t2, &u);
-            if (x->rc != 0 || !isfinite(g1) || !isfinite(g2))
+            double g2 = upper_f(t2, &u);
+            if (x->rc != 0 || !isfinite(g2))
                 return x->rc != 0 ? x->rc : ERR_MODEL;
-            if (g1 * g2 <= 0) {
+            if (gp[w] * g2 <= 0) {
                 a = fmin(t1, t2);
                 b = fmax(t1, t2);
                 found = 2;
             }
+            gp[w] = g2;
         }
     if (!found)
         return err_set(x->e, ERR_MODEL, "the seat cannot balance the body: "
