@@ -22,6 +22,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
+
 void ar_maps_init(struct ar_maps *m)
 {
     memset(m, 0, sizeof *m);
@@ -66,20 +68,8 @@ int ar_slab_append(hid_t d, hsize_t at, size_t rows, size_t cols,
 {
     hsize_t size[3] = {at + 1, rows, cols};
     hsize_t start[3] = {at, 0, 0}, count[3] = {1, rows, cols};
-    if (H5Dset_extent(d, size) < 0)
-        return -1;
-    hid_t fs = H5Dget_space(d);
-    hid_t ms = H5Screate_simple(3, count, NULL);
-    int rc = -1;
-    if (fs >= 0 && ms >= 0 &&
-        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) >= 0 &&
-        H5Dwrite(d, H5T_NATIVE_FLOAT, ms, fs, H5P_DEFAULT, cells) >= 0)
-        rc = 0;
-    if (fs >= 0)
-        H5Sclose(fs);
-    if (ms >= 0)
-        H5Sclose(ms);
-    return rc;
+    return ar_dset_write_at(d, 3, size, start, count, H5T_NATIVE_FLOAT,
+                            cells);
 }
 
 int ar_slab_append_zip(struct ar_zip *z, hid_t d, hsize_t at, size_t rows,
@@ -196,12 +186,11 @@ static long set_add(struct ar_maps *m, hid_t file,
     if (m->sensor < 0 && (m->sensor = ar_group_create(file, "sensor")) < 0)
         return -err_set(e, ERR_IO, "cannot create /sensor in the archive");
     if (m->n_sets == m->cap_sets) {
-        size_t cap = m->cap_sets ? 2 * m->cap_sets : 4;
-        struct ar_frameset *s = realloc(m->sets, cap * sizeof *s);
+        struct ar_frameset *s =
+            seat_grow(m->sets, &m->cap_sets, m->n_sets, sizeof *s, 4);
         if (s == NULL)
             return -err_set(e, ERR_NOMEM, "out of memory");
         m->sets = s;
-        m->cap_sets = cap;
     }
     struct ar_frameset *s = &m->sets[m->n_sets];
     memset(s, 0, sizeof *s);

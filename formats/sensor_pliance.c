@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "units.h"
+#include "grow.h"
 
 struct pli_force {
     double t_s, force_N, x_cm, y_cm; /* x, y NaN: no centre */
@@ -71,12 +72,11 @@ static int tokens(struct sns_source *s, struct err *e)
         if (*q == '\0')
             return 0;
         if (p->n_tok == p->tok_cap) {
-            size_t cap = p->tok_cap ? 2 * p->tok_cap : 64;
-            char **t = realloc(p->tok, cap * sizeof *t);
+            char **t =
+                seat_grow(p->tok, &p->tok_cap, p->n_tok, sizeof *t, 64);
             if (t == NULL)
                 return err_set(e, ERR_NOMEM, "out of memory");
             p->tok = t;
-            p->tok_cap = cap;
         }
         p->tok[p->n_tok++] = q;
         while (*q != '\0' && *q != ' ' && *q != '\t')
@@ -424,13 +424,9 @@ static int pli_block(struct sns_source *s, struct err *e)
     }
     s->blk_off = s->l.off;
     s->blk_line = s->l.no;
-    if (sns_pad_reset(s, 0, s->rows, s->cols, e))
+    struct sns_frame *f = sns_frame_begin(s, s->l.no, e);
+    if (f == NULL)
         return -1;
-    struct sns_frame *f = &s->pad[0];
-    f->frame = s->seq + 1;
-    f->line = s->l.no;
-    f->du_m = s->du_m;
-    f->dv_m = s->dv_m;
     if (sns_number(&s->l, p->tok[0], "time", &f->time_s, e))
         return -1;
     for (size_t i = 0; i < p->n_sensors; i++) {

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
 #include "input.h"
 #include "sensor_archive.h"
 #include "units.h"
@@ -116,6 +117,19 @@ int sns_pad_reset(struct sns_source *s, int k, size_t rows, size_t cols,
     return 0;
 }
 
+struct sns_frame *sns_frame_begin(struct sns_source *s, long line,
+                                  struct err *e)
+{
+    if (sns_pad_reset(s, 0, s->rows, s->cols, e))
+        return NULL;
+    struct sns_frame *f = &s->pad[0];
+    f->frame = s->seq + 1;
+    f->line = line;
+    f->du_m = s->du_m;
+    f->dv_m = s->dv_m;
+    return f;
+}
+
 /* Recognise the format from the first few kilobytes. */
 static enum sns_format detect(const char *buf, const struct sns_options *o)
 {
@@ -158,12 +172,10 @@ static int index_add(struct sns_source *s, off_t off, long line, long number,
                      struct err *e)
 {
     if (s->n == s->cap) {
-        size_t cap = s->cap ? 2 * s->cap : 256;
-        struct sns_index *p = realloc(s->idx, cap * sizeof *p);
+        struct sns_index *p = seat_grow(s->idx, &s->cap, s->n, sizeof *p, 256);
         if (p == NULL)
             return err_set(e, ERR_NOMEM, "out of memory");
         s->idx = p;
-        s->cap = cap;
     }
     s->idx[s->n].off = off;
     s->idx[s->n].line = line;

@@ -32,15 +32,12 @@ static int stopped(struct fmt_archive *ar, const char *out, struct err *e)
     return st;
 }
 
-#define PL_DEFAULT_ROI "0:0.5" /* the whole backrest, as seat-compare */
+#define PL_DEFAULT_ROI CLI_ROI_DEFAULT /* the whole backrest */
 
 /* The middle height of the compared region, for placing a gridded mat. */
 static double roi_mid(const struct pl_opts *o)
 {
-    struct cmp_roi r;
-    if (cmp_roi_parse(o->roi ? o->roi : PL_DEFAULT_ROI, &r) != 0)
-        cli_usage_error("--roi: '%s' is not V0:V1[,U0:U1]", o->roi);
-    return 0.5 * (r.v0_m + r.v1_m);
+    return 0.5 * (o->sn.roi.v0_m + o->sn.roi.v1_m);
 }
 
 struct compare_ctx {
@@ -63,18 +60,6 @@ static int compare_case(void *vc, const struct pl_result *r, struct err *e)
  * run) and its summary. */
 static struct fmt_ansur2 pop_bodies;
 static struct pl_pop pop_sum;
-
-/* Survey percentile bodies named by --body join the model's bodies. */
-static int sweep_bodies(const struct pl_opts *o, struct pl_setup *s,
-                        struct err *e)
-{
-    for (int i = 0; i + 1 < o->sweep.argc; i += 2)
-        if (strcmp(o->sweep.argv[i], "body") == 0 &&
-            fmt_ansur2_bodies_add(s->datasets, &s->seg, o->sweep.argv[i + 1],
-                                  e) != 0)
-            return e->code;
-    return 0;
-}
 
 /* --population [--sample N --seed S]: the subjects become the body axis. */
 static int sweep_population(const struct pl_opts *o, struct pl_setup *s,
@@ -101,8 +86,7 @@ static int open_source(struct pl_opts *o, struct pl_setup *s,
             pl_setup_input(s, o->in_path);
     } else {
         static struct seg_caseset set;
-        if (sweep_bodies(o, s, e) != 0 ||
-            pl_sweep_build(&o->sweep, &s->seg, &set, e) != 0 ||
+        if (pl_sweep_build(&o->sweep, s->datasets, &s->seg, &set, e) != 0 ||
             sweep_population(o, s, &set, e) != 0)
             return e->code;
         pl_source_sweep(src, &set);
@@ -155,7 +139,6 @@ int pl_cmd_run(struct pl_opts *o)
     struct compare_ctx cc;
     struct pl_source src;
     struct fmt_archive *ar = NULL;
-    struct fmt_archive_info info;
     struct pl_run_opts ro;
     struct pl_run_stats st;
     struct err e = ERR_INIT;
@@ -166,12 +149,13 @@ int pl_cmd_run(struct pl_opts *o)
     if (pl_setup_load(&s, o->datasets, !o->no_maps, o->cell_mm * 1e-3, &e))
         return cli_report(&e);
     if (o->sensor &&
-        pl_sensor_open(&sn, o->sensor, o->sensor_layout, NULL, roi_mid(o), &e) != 0)
+        pl_sensor_open(&sn, o->sensor, o->sensor_layout, NULL, roi_mid(o),
+                       &o->sn, &e) != 0)
         return cli_report(&e);
     if (o->dry_run) {
         /* the plan of a sweep the run would refuse is refused too */
         static struct seg_caseset set;
-        if (!o->in_path && pl_sweep_build(&o->sweep, &s.seg, &set, &e) != 0) {
+        if (!o->in_path && pl_sweep_build(&o->sweep, s.datasets, &s.seg, &set, &e) != 0) {
             if (e.code == ERR_USAGE)
                 cli_usage_error("%s", e.msg);
             return cli_report(&e);
@@ -182,6 +166,8 @@ int pl_cmd_run(struct pl_opts *o)
         pl_setup_input(&s, o->sensor);
         if (o->sensor_layout)
             pl_setup_input(&s, o->sensor_layout);
+        if (o->sn.place.file)
+            pl_setup_input(&s, o->sn.place.file);
     }
     if (o->via_pipes)
         return pl_pipes_run(o, &s, o->sensor ? &sn : NULL);
@@ -192,13 +178,7 @@ int pl_cmd_run(struct pl_opts *o)
             cli_usage_error("%s", e.msg);
         return cli_report(&e);
     }
-    memset(&info, 0, sizeof info);
-    info.program = "seat-pipeline";
-    info.version = SEAT_VERSION;
-    info.command_line = o->command_line;
-    info.n_inputs = s.n_inputs;
-    info.input_paths = s.input_ptr;
-    if (fmt_archive_create(&ar, o->out_path, &info, &e) != 0) {
+    if (pl_setup_archive(&s, o->command_line, o->out_path, &ar, &e) != 0) {
         pl_source_close(&src);
         return cli_report(&e);
     }

@@ -10,9 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "atomic.h"
 #include "cli.h"
 #include "cli_place.h"
+#include "cli_sensor.h"
+#include "cli_stage.h"
 #include "compare.h"
 #include "compare_series.h"
 #include "pl_compare_fig.h"
@@ -78,11 +79,13 @@ static const char usage[] =
     "                       picture that points up the backrest\n"
     "      --mirror         flip left and right\n"
     "      --calibration PA_PER_COUNT  pascals per raw count, if known\n"
-    "Reader options as in seat-frames: --format F, --layout FILE, --pitch\n"
-    "DU[:DV], --units U, --skip N, --label-field N, --tare first|min|VALUE,\n"
-    "--allow-negative.\n"
-    "  -i, --input FILE     read the stream there (default: INPUT or stdin)\n"
-    "  -o, --output FILE    write there (default: standard output)\n"
+    "Reader options as in seat-frames: --format F, -l/--layout NAME|FILE,\n"
+    "--pitch DU[:DV], --units U, --skip N, --label-field N,\n"
+    "--tare first|min|VALUE, --allow-negative.\n"
+    "  -i, --input FILE     read the stream or archive there (default: INPUT\n"
+    "                       or stdin)\n"
+    "  -o, --output FILE    write there, an archive if named *.h5 (default:\n"
+    "                       standard output)\n"
     "  -h, --help, -V, --version\n"
     "\n"
     "Output: metric records with case,frame,pad,label,roi,cells,shift_u_m,\n"
@@ -113,12 +116,12 @@ struct opts {
     const char *png, *png_data, *series_png; /* figures, or NULL */
     const char *layout, *in, *out, *roi_text;
     const char *surface; /* --surface, or NULL: the layout's, else back */
+    struct cli_sensor sn; /* the sensor options, copied into the below */
     struct sns_options so;
     struct sns_place pl;
     struct cmp_roi roi;
     struct cmp_register reg;
     int use_reg, mean, show, pad;
-    long first, last;
 };
 
 static void register_arg(const char *s, struct cmp_register *r)
@@ -131,17 +134,6 @@ static void register_arg(const char *s, struct cmp_register *r)
     r->range_u_m = r->range_v_m = cli_opt_double(buf, "--register", 0, 1);
     r->step_u_m = r->step_v_m =
         colon ? cli_opt_double(colon + 1, "--register step", 1e-4, 1) : NAN;
-}
-
-static void add_sensor(struct opts *o, const char *path)
-{
-    const char **p = realloc(o->sensor, (o->n_sensor + 1) * sizeof *p);
-    if (p == NULL) {
-        cli_warn("out of memory");
-        exit(err_status(ERR_NOMEM));
-    }
-    o->sensor = p;
-    o->sensor[o->n_sensor++] = path;
 }
 
 /* --sensor-list FILE: a path a line; blank lines and # comments skipped.
@@ -170,7 +162,7 @@ static void sensor_list(struct opts *o, const char *list)
             exit(err_status(ERR_NOMEM));
         }
         o->listed[o->n_listed++] = path;
-        add_sensor(o, path);
+        cli_sensor_add(&o->sn, path);
     }
     int bad = ferror(f);
     free(line);
@@ -183,82 +175,46 @@ static void sensor_list(struct opts *o, const char *list)
 
 static void parse(int argc, char **argv, struct opts *o)
 {
-    enum { O_FRAMES = 256, O_LIST, O_RATE, O_SUMMARY, O_PNG, O_PNG_DATA,
-           O_SERIES_PNG, O_MEAN, O_PAD, O_REG, O_SHOW,
-           O_FORMAT, O_PITCH, O_UNITS, O_SKIP,
-           O_LABEL, O_TARE, O_NEG, O_SURFACE };
+    enum { O_LIST = 256, O_RATE, O_SUMMARY, O_PNG, O_PNG_DATA,
+           O_SERIES_PNG, O_MEAN, O_REG, O_SHOW, O_SURFACE };
     static const struct option lo[] = {
-        {"sensor", required_argument, NULL, 's'},
+        CLI_SENSOR_LONGOPTS,
         {"sensor-list", required_argument, NULL, O_LIST},
         {"rate", required_argument, NULL, O_RATE},
         {"summary", no_argument, NULL, O_SUMMARY},
-        {"roi", required_argument, NULL, 'r'},
         {"surface", required_argument, NULL, O_SURFACE},
-        {"frames", required_argument, NULL, O_FRAMES},
         {"mean", no_argument, NULL, O_MEAN},
-        {"pad", required_argument, NULL, O_PAD},
         {"register", required_argument, NULL, O_REG},
         {"show", no_argument, NULL, O_SHOW},
         {"png", required_argument, NULL, O_PNG},
         {"png-data", required_argument, NULL, O_PNG_DATA},
         {"series-png", required_argument, NULL, O_SERIES_PNG},
-        CLI_PLACE_LONGOPTS,
-        {"format", required_argument, NULL, O_FORMAT},
-        {"layout", required_argument, NULL, 'l'},
-        {"pitch", required_argument, NULL, O_PITCH},
-        {"units", required_argument, NULL, O_UNITS},
-        {"skip", required_argument, NULL, O_SKIP},
-        {"label-field", required_argument, NULL, O_LABEL},
-        {"tare", required_argument, NULL, O_TARE},
-        {"allow-negative", no_argument, NULL, O_NEG},
         {"input", required_argument, NULL, 'i'},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0},
     };
-    struct err e = ERR_INIT;
-    struct cli_place place;
-    cli_place_init(&place);
+    struct cli_sensor *sn = &o->sn;
     int c;
-    while ((c = getopt_long(argc, argv, ":s:r:l:i:o:hV", lo, NULL)) != -1) {
-        const char *name = c == O_FORMAT ? "format" : c == O_PITCH ? "pitch"
-                         : c == O_UNITS ? "units" : c == O_SKIP ? "skip"
-                         : c == O_LABEL ? "label-field"
-                         : c == O_TARE ? "tare"
-                         : c == O_NEG ? "allow-negative" : NULL;
-        if (name) {
-            if (sns_option(&o->so, name, optarg, &e) != 0)
-                cli_usage_error("%s", e.msg);
-            continue;
-        }
+    while ((c = getopt_long(argc, argv, ":s:l:r:f:i:o:hV", lo, NULL)) != -1) {
         switch (c) {
-        case 's': add_sensor(o, optarg); break;
+        CLI_SENSOR_CASES: cli_sensor_option(sn, c, optarg); break;
         case O_LIST: sensor_list(o, optarg); break;
         case O_RATE: o->rate_Hz = cli_opt_double(optarg, "--rate", 1e-6, 1e6);
                      break;
         case O_SUMMARY: o->summary = 1; break;
-        case 'r':
-            if (cmp_roi_parse(optarg, &o->roi) != 0)
-                cli_usage_error("--roi: '%s' is not V0:V1 or V0:V1,U0:U1 "
-                                "(metres, V0 < V1, U0 < U1)", optarg);
-            o->roi_text = optarg;
-            break;
-        case O_FRAMES: cli_opt_range(optarg, "--frames", &o->first, &o->last); break;
         case O_MEAN: o->mean = 1; break;
         case O_SURFACE:
             if (strcmp(optarg, "back") != 0 && strcmp(optarg, "pan") != 0)
                 cli_usage_error("--surface: '%s' is not back or pan", optarg);
             o->surface = optarg;
             break;
-        case O_PAD: o->pad = (int)cli_opt_long(optarg, "--pad", 1, 64); break;
         case O_REG: register_arg(optarg, &o->reg); o->use_reg = 1; break;
         case O_SHOW: o->show = 1; break;
         case O_PNG: o->png = optarg; break;
         case O_PNG_DATA: o->png_data = optarg; break;
         case O_SERIES_PNG: o->series_png = optarg; break;
-        CLI_PLACE_CASES: cli_place_option(&place, c, optarg); break;
-        case 'l': o->layout = optarg; break;
         case 'i': o->in = optarg; break;
         case 'o': o->out = optarg; break;
         case 'h': fputs(usage, stdout); exit(cli_close_stdout());
@@ -273,13 +229,17 @@ static void parse(int argc, char **argv, struct opts *o)
             cli_usage_error("one INPUT only (or -i FILE)");
         o->in = argv[optind];
     }
-    if (o->n_sensor == 0)
+    if (sn->n_path == 0)
         cli_usage_error("--sensor FILE is required");
-    if (o->in && strcmp(o->in, "-") != 0 && cli_is_hdf5(o->in))
-        cli_usage_error("%s is an archive: seat-convert it to a stream", o->in);
-    if (o->out && cli_is_h5_name(o->out))
-        cli_usage_error("-o %s: write the stream, then seat-convert", o->out);
-    cli_place_apply(&place, &o->pl); /* options win over the sidecar */
+    cli_sensor_finish(sn, 0, NULL);
+    o->sensor = sn->path;
+    o->n_sensor = sn->n_path;
+    o->layout = sn->layout_path;
+    o->so = sn->so;
+    o->roi = sn->roi;
+    o->roi_text = sn->roi_text;
+    o->pad = sn->pad;
+    cli_sensor_placement(sn, &o->pl); /* v0 not given: see centre_on_roi */
 }
 
 /* The frames to compare: one placed frame per (selected frame, pad), read
@@ -322,20 +282,10 @@ static int select_frames(const struct opts *o, struct frames *fr,
     fr->index = malloc(n * sizeof *fr->index);
     if (fr->index == NULL)
         return err_set(e, ERR_NOMEM, "out of memory");
-    for (size_t i = 0; i < n; i++) {
-        long num = sns_frame_number(fr->src, i);
-        if (o->last < o->first || (num >= o->first && num <= o->last))
+    for (size_t i = 0; i < n; i++)
+        if (cli_sensor_frame_wanted(&o->sn, sns_frame_number(fr->src, i)))
             fr->index[fr->n++] = i;
-    }
-    if (fr->n == 0)
-        return err_set(e, ERR_USAGE, "--frames %ld:%ld: %s has no frame "
-                       "numbered so (its frames are %ld to %ld)", o->first,
-                       o->last, fr->sensor, sns_frame_number(fr->src, 0),
-                       sns_frame_number(fr->src, n - 1));
-    if (o->pad > sns_n_pads(fr->src))
-        return err_set(e, ERR_USAGE, "--pad %d: %s has %d pad(s)", o->pad,
-                       fr->sensor, sns_n_pads(fr->src));
-    return 0;
+    return cli_sensor_check(&o->sn, fr->src, fr->sensor, e);
 }
 
 /* One frame's number, label and time (the file's, else from --rate). */
@@ -404,33 +354,6 @@ static void frames_free(struct frames *fr)
     sns_close(fr->src);
 }
 
-/* The case's ellipses, decoded from its ellipse records. */
-static int ellipses_of(const struct fmt_group *g, const char *surface,
-                       struct seat_ellipse *el, size_t *n, size_t *n_all,
-                       struct err *e)
-{
-    *n = *n_all = 0;
-    for (size_t i = 0; i < g->n; i++) {
-        const struct fmt_record *r = g->recs[i];
-        if (r->is_comment || strcmp(r->kind, "ellipse") != 0)
-            continue;
-        if (*n == SEAT_MAX_ELLIPSES) {
-            err_set(e, ERR_DATA, "more than %d ellipse records in one case",
-                    SEAT_MAX_ELLIPSES);
-            err_at(e, g->source, r->line);
-            return ERR_DATA;
-        }
-        if (fmt_schema_read(r, &fmt_ellipse_schema, &el[*n], e) != 0) {
-            err_at(e, g->source, r->line);
-            return e->code;
-        }
-        (*n_all)++;
-        if (strcmp(cmp_surface_of(&el[*n]), surface) == 0)
-            (*n)++; /* a patch on another surface is not compared */
-    }
-    return 0;
-}
-
 static void show(const struct cmp_frame *f, const struct seat_ellipse *el,
                  size_t n, const struct cmp_roi *roi,
                  const struct cmp_metrics *m, const char *case_id,
@@ -459,7 +382,8 @@ struct run {
     struct pl_series_point *pt;
     size_t n_pt, cap_pt;
     struct fmt_writer *wr;
-    int failed;
+    const struct drv_case *in; /* the case being compared */
+    struct drv_out *out;
 };
 
 static int add_point(struct run *ru, const struct sns_metric_rec *r,
@@ -515,11 +439,10 @@ static int one(struct run *ru, const char *case_id,
                     &ce) != 0) {
         if (ce.code == ERR_NOMEM)
             return err_set(e, ERR_NOMEM, "out of memory");
-        char msg[700];
-        snprintf(msg, sizeof msg, "frame %ld pad %d: %s", frame, pad, ce.msg);
-        cli_warn("case %s: %s", case_id, msg);
-        ru->failed = 1;
-        return fmt_error_write(ru->wr, case_id, "compare", msg, e);
+        struct err fe = ERR_INIT;
+        err_set(&fe, ERR_MODEL, "frame %ld pad %d: %.400s", frame, pad,
+                ce.msg);
+        return drv_refuse(ru->out->run, ru->in, ru->wr, &fe, e);
     }
     struct sns_metric_rec r;
     cmp_metric_rec_fill(&m, f->calibrated, frame, pad, id->label, o->roi_text,
@@ -597,20 +520,23 @@ static int compare_recording(struct run *ru, struct frames *fr,
     return rc;
 }
 
-static int compare_case(struct run *ru, const struct fmt_group *g,
-                        struct err *e)
+/* The case against every recording: the driver's solve. */
+static int compare_solve(void *params, const struct drv_case *in,
+                         struct drv_out *out, struct err *e)
 {
+    struct run *ru = params;
     const struct opts *o = ru->o;
-    static struct seat_ellipse el[SEAT_MAX_ELLIPSES];
-    size_t n_el, n_all;
-    const char *id = fmt_record_str(g->recs[0], "id");
-    id = id ? id : "";
-    int rc = fmt_group_write(ru->wr, g, e);
-    if (rc)
-        return rc;
-    if ((rc = ellipses_of(g, o->surface, el, &n_el, &n_all, e)) != 0)
-        return rc; /* a malformed record is fatal, as in every stage */
-    if (n_all == 0 && fmt_group_find(g, "error"))
+    static struct seat_ellipse el[DRV_MAX_EL];
+    size_t n_el = 0, n_all = in->n_el;
+    const char *id = in->c.id;
+    int rc = 0;
+    ru->in = in;
+    ru->out = out;
+    ru->wr = out->wr;
+    for (size_t k = 0; k < n_all; k++)
+        if (strcmp(cmp_surface_of(&in->el[k]), o->surface) == 0)
+            el[n_el++] = in->el[k]; /* another surface's is not compared */
+    if (n_all == 0 && in->upstream_error)
         return 0; /* upstream failed this case: its error record went on */
     if (n_el == 0 && n_all > 0)
         cli_warn("warning: case %s has no contact patch on the %s (%zu on "
@@ -623,58 +549,39 @@ static int compare_case(struct run *ru, const struct fmt_group *g,
     return rc;
 }
 
-static int run(struct run *ru, int argc, char **argv, struct err *e)
+/* Only the case's id: the other case columns may be absent. */
+static int case_id(const struct fmt_record *rec, struct seat_case *c,
+                   struct err *e)
 {
-    const struct opts *o = ru->o;
-    const char *in_name = "<stdin>", *out_name = "<stdout>";
-    FILE *in = NULL, *out = stdout;
-    struct fmt_reader *rd = NULL;
-    struct fmt_group g;
-    fmt_group_init(&g);
-    int rc = 0;
-    if ((in = cli_open_in(o->in, &in_name, e)) == NULL)
-        return e->code;
-    struct fmt_atomic file = {"", "", NULL, 0};
-    if (o->out) {
-        if ((rc = fmt_atomic_open(&file, o->out, e)) != 0) {
-            out = NULL;
-            goto done;
-        }
-        out = file.f;
-        out_name = o->out;
-    }
-    if ((rc = fmt_reader_open(&rd, in, in_name, e)) != 0 ||
-        (rc = fmt_writer_open(&ru->wr, out, out_name, e)) != 0 ||
-        (rc = fmt_writer_provenance(ru->wr, SEAT_VERSION, argc, argv, e)) != 0)
-        goto done;
-    for (size_t s = 0; s < o->n_sensor; s++)
+    const char *id = fmt_record_str(rec, "id");
+    (void)e;
+    memset(c, 0, sizeof *c);
+    snprintf(c->id, sizeof c->id, "%s", id ? id : "");
+    return 0;
+}
+
+/* reads ellipse, writes metric and summary records itself; every error
+ * it returns is fatal (a frame it cannot compare is refused in place). */
+static const struct drv_stage compare_stage = {
+    "compare", DRV_ELLIPSE, 0, 0, NULL, 1, 1, case_id, compare_solve};
+
+/* Between open and close: the recordings' skipped lines as comments,
+ * then the driver. */
+static int body(struct drv_run *r, struct fmt_reader *rd,
+                struct fmt_writer *wr, void *ctx, struct err *e)
+{
+    struct run *ru = ctx;
+    for (size_t s = 0; s < ru->o->n_sensor; s++)
         if (sns_skipped(ru->fr[s].src) > 0) { /* nothing dropped silently */
             char msg[4400];
             snprintf(msg, sizeof msg, " seat-compare: skipped %ld line(s) at "
                      "the start of %s (incomplete)",
                      sns_skipped(ru->fr[s].src), sns_name(ru->fr[s].src));
-            if ((rc = fmt_writer_comment(ru->wr, msg, e)) != 0)
-                goto done;
+            int rc = fmt_writer_comment(wr, msg, e);
+            if (rc != 0)
+                return rc;
         }
-    int got;
-    while ((got = fmt_group_next(rd, ru->wr, &g, e)) == 1)
-        if ((rc = compare_case(ru, &g, e)) != 0)
-            goto done;
-    if (got < 0) {
-        rc = e->code;
-        goto done;
-    }
-    rc = fmt_writer_flush(ru->wr, e);
-done:
-    fmt_group_fini(&g);
-    fmt_writer_close(ru->wr);
-    fmt_reader_close(rd);
-    if (in != stdin)
-        fclose(in);
-    if (rc == 0 && out && out != stdout)
-        rc = fmt_atomic_commit(&file, e);
-    fmt_atomic_abort(&file);
-    return rc;
+    return drv_run_stream(r, rd, wr, e);
 }
 
 /* Open one recording, place it and select its frames. */
@@ -718,13 +625,7 @@ int main(int argc, char **argv)
     struct err e = ERR_INIT;
     struct sns_layout *lay = NULL;
     cli_init(argv[0]);
-    sns_options_init(&o.so);
-    sns_place_init(&o.pl);
-    o.pl.v0_m = NAN; /* not given: see centre_on_roi */
-    cmp_roi_parse("0:0.5", &o.roi);
-    o.roi_text = "0:0.5";
-    o.first = 1;
-    o.last = 0;
+    cli_sensor_init(&o.sn);
     parse(argc, argv, &o);
     fmt_units_register(&cmp_summary_schema);
     if (o.layout && sns_layout_load(o.layout, &lay, &e) != 0) {
@@ -733,11 +634,8 @@ int main(int argc, char **argv)
     }
     o.so.layout = lay;
     if (o.surface && lay && strcmp(o.surface, lay->surface) != 0) {
-        cli_warn("--surface %s: the layout %s declares surface %s", o.surface,
-                 o.layout, lay->surface);
-        sns_layout_free(lay);
-        opts_free(&o);
-        return err_status(ERR_USAGE);
+        cli_usage_error("--surface %s: the layout %s declares surface %s",
+                        o.surface, o.sn.layout, lay->surface);
     }
     if (o.surface == NULL)
         o.surface = lay ? lay->surface : "back";
@@ -753,16 +651,15 @@ int main(int argc, char **argv)
     int rc = 0;
     for (size_t s = 0; s < o.n_sensor && rc == 0; s++)
         rc = open_recording(&o, &ru.fr[s], o.sensor[s], &e);
+    int status = rc;
     if (rc == 0)
-        rc = run(&ru, argc, argv, &e);
+        status = cli_stage_run(&compare_stage, &ru, o.in ? o.in : "-", o.out,
+                               argc, argv, body, &ru);
     for (size_t s = 0; s < o.n_sensor; s++)
         frames_free(&ru.fr[s]);
     free(ru.pt);
     free(ru.fr);
     opts_free(&o);
     sns_layout_free(lay);
-    if (rc != 0)
-        return cli_report(&e);
-    rc = cli_close_stdout();
-    return rc ? rc : ru.failed ? err_status(ERR_DATA) : 0;
+    return rc != 0 ? cli_report(&e) : status;
 }
