@@ -27,10 +27,11 @@ struct ws_elem {
                           the element stays on its own segment */
 };
 
-/* One external load on the body: force (fx, fz) at (px, pz), seat frame. */
+/* One external load on the body: force (fx, fz) at (px, pz), seat frame;
+ * pu its point's lateral position (u > 0 left; gravity and the floor 0). */
 struct ws_load {
     int seg, surf; /* surf -1: gravity */
-    double fx, fz, px, pz;
+    double fx, fz, px, pz, pu;
 };
 
 /* Everything a configuration gives. */
@@ -56,16 +57,26 @@ size_t ws_elements(const struct ws_seat *s, const struct seat_case *c,
 
 /* Every load on the body in configuration seg: gravity, the patches
  * (clipped), back friction, the floor, and the pan's tangential reaction
- * closing the along-pan balance (eq S9-S12). */
+ * closing the along-pan balance (eq S9-S12); with_back 0 leaves the
+ * backrest and headrest out (the free sitting of eq S13b). */
 int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
                 const struct seat_case *c,
-                const struct seat_segment seg[SEAT_N_SEG],
+                const struct seat_segment seg[SEAT_N_SEG], int with_back,
                 struct ws_state *st, struct err *e);
 
 /* Resultant force and moment about (ox, oz) of the loads of segments
  * >= seg_from (1: all). */
 void ws_sum(const struct ws_state *st, int seg_from, double ox, double oz,
             double f[2], double *m);
+
+/* eq S17, the lateral balance: the reactions' lateral moment sums
+ * Sz = sum u fz, Sx = sum u fx and gravity's resultant G (in-plane
+ * components, |G| = W) give the centre of mass's lateral position that
+ * balances the roll moment (about the horizontal forward axis, normal to
+ * G in the sagittal plane), lean = -(Gz Sz + Gx Sx) / W^2, and the moment
+ * left about the vertical (G's line), yaw = (Sz Gx - Sx Gz) / W. */
+void ws_lean(double Sz, double Sx, const double G[2], double *lean_m,
+             double *yaw_Nm);
 
 /* A segment's unit axis e (lower to upper joint) and its anterior normal
  * n (e turned -90 degrees in the sagittal plane). */
