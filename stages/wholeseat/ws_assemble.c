@@ -215,6 +215,60 @@ static void com(const struct seat_segment *g, double p[2])
     p[1] = g->z0_m + g->com_m * e[1];
 }
 
+/* eq S12: the pan's tangential reaction T_i closes the along-pan balance
+ * (sum T_i = -fx of every other load), shared by the pan patches in
+ * proportion to their normal loads w_i = fz_i / pan_N, plus, within each
+ * segment's patches, a left/right part c w_i (u_i - u_k) (u_k the
+ * segment's load-weighted lateral mean) that adds no force to any segment
+ * and closes the moment about the vertical (eq S17's yaw):
+ * sum u_i T_i = Sz Gx / Gz - Sx, Sz and Sx the lateral moments of every
+ * other load, G gravity.  Each segment's tangential load is the
+ * proportional share, so the sagittal balance is as without it. */
+static void pan_tangential(struct ws_state *st)
+{
+    double fx = 0, pan_N = 0, G[2] = {0, 0}, Sz = 0, Sx = 0, u_bar = 0;
+    double seg_N[SEAT_N_SEG] = {0}, seg_u[SEAT_N_SEG] = {0};
+    for (size_t i = 0; i < st->n_load; i++) {
+        const struct ws_load *L = &st->load[i];
+        fx += L->fx;
+        if (L->surf < 0) {
+            G[0] += L->fx;
+            G[1] += L->fz;
+        }
+        Sz += L->pu * L->fz;
+        Sx += L->pu * L->fx;
+        if (L->surf == WS_PAN) {
+            pan_N += L->fz;
+            u_bar += L->pu * L->fz;
+            seg_N[L->seg - 1] += L->fz;
+            seg_u[L->seg - 1] += L->pu * L->fz;
+        }
+    }
+    if (!(pan_N > 0))
+        return;
+    u_bar /= pan_N;
+    for (int k = 0; k < SEAT_N_SEG; k++)
+        seg_u[k] = seg_N[k] > 0 ? seg_u[k] / seg_N[k] : 0;
+    double var = 0; /* sum over the pan patches of w_i u_i (u_i - u_k) */
+    for (size_t i = 0; i < st->n_load; i++) {
+        const struct ws_load *L = &st->load[i];
+        if (L->surf == WS_PAN)
+            var += L->fz / pan_N * L->pu * (L->pu - seg_u[L->seg - 1]);
+    }
+    double want = G[1] != 0 ? Sz * G[0] / G[1] - Sx : 0;
+    double c = var > 0 ? (want + fx * u_bar) / var : 0;
+    size_t n0 = st->n_load;
+    for (size_t i = 0; i < n0; i++) {
+        struct ws_load L = st->load[i];
+        if (L.surf != WS_PAN)
+            continue;
+        double w = L.fz / pan_N;
+        double T = -fx * w + c * w * (L.pu - seg_u[L.seg - 1]);
+        add_load_u(st, L.seg, WS_PAN, T, 0, L.px, L.pz, L.pu);
+        st->ff_N[L.seg - 1] += T;
+    }
+}
+
 int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
                 const struct seat_case *c,
                 const struct seat_segment seg[SEAT_N_SEG], int with_back,
@@ -268,23 +322,7 @@ int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
                 return rc;
         }
     }
-    /* eq S12: the pan's tangential reaction closes the along-pan balance,
-     * shared by the pan patches in proportion to their normal loads */
-    double fx = 0, pan_N = 0;
-    for (size_t i = 0; i < st->n_load; i++) {
-        fx += st->load[i].fx;
-        if (st->load[i].surf == WS_PAN)
-            pan_N += st->load[i].fz;
-    }
-    size_t n0 = st->n_load;
-    for (size_t i = 0; i < n0 && pan_N > 0; i++) {
-        struct ws_load L = st->load[i];
-        if (L.surf != WS_PAN)
-            continue;
-        double T = -fx * L.fz / pan_N;
-        add_load_u(st, L.seg, WS_PAN, T, 0, L.px, L.pz, L.pu);
-        st->ff_N[L.seg - 1] += T;
-    }
+    pan_tangential(st);
     for (size_t i = 0; i < st->n_load; i++) {
         const struct ws_load *L = &st->load[i];
         double *r = L->surf == WS_BACK ? st->back

@@ -170,34 +170,26 @@ static int solve_case(const struct ws_seat *s, const struct seat_case *c,
 
 /* The issue's bounds: residual_N <= 1e-6 weight, residual_Nm <= 1e-6
  * weight x stature, every case of 3 postures x 90:180:5 x every named
- * body; and the reactions add up to the weight's size at least. */
-static void balance_sweep(void)
+ * body (the sweep of contacts_found); and the reactions add up to the
+ * weight's size at least. */
+static void balance_ok(const struct seat_case *c,
+                       const struct seat_force frc[SEAT_N_SEG],
+                       const struct seat_balance *bal)
 {
-    static const char *const post[] = {"normal", "erected", "slouched"};
-    for (size_t b = 0; b < M.n_bodies; b++)
-        for (int k = 0; k < 3; k++)
-            for (double r = 90; r <= 180; r += 5) {
-                struct seat_case c;
-                struct seat_segment seg[SEAT_N_SEG];
-                struct seat_force frc[SEAT_N_SEG];
-                struct seat_balance bal;
-                a_case(&c, post[k], r, &M.bodies[b]);
-                if (solve_case(&ECONOMY, &c, seg, frc, &bal) != 0) {
-                    CHECK(0);
-                    continue;
-                }
-                CHECK(bal.residual_N <= 1e-6 * bal.weight_N);
-                CHECK(bal.residual_Nm <= 1e-6 * bal.weight_N * c.stature_m);
-                CHECK(bal.back_N + bal.pan_N + bal.floor_N >=
-                      bal.weight_N * (1 - 1e-6));
-                CHECK_NEAR(bal.weight_N, c.mass_kg * 9.80665, 1e-9, 0);
-                /* eq S13b: the hip is a pin, the joint reaction at the
-                 * pelvis's lower joint carries no moment */
-                CHECK(fabs(frc[SEG_PELVIS - 1].joint_moment_Nm) <=
-                      1e-6 * bal.weight_N * c.stature_m);
-            }
+    CHECK(bal->residual_N <= 1e-6 * bal->weight_N);
+    CHECK(bal->residual_Nm <= 1e-6 * bal->weight_N * c->stature_m);
+    CHECK(bal->back_N + bal->pan_N + bal->floor_N >=
+          bal->weight_N * (1 - 1e-6));
+    CHECK_NEAR(bal->weight_N, c->mass_kg * 9.80665, 1e-9, 0);
+    /* eq S13b: the hip is a pin, the joint reaction at the pelvis's lower
+     * joint carries no moment */
+    CHECK(fabs(frc[SEG_PELVIS - 1].joint_moment_Nm) <=
+          1e-6 * bal->weight_N * c->stature_m);
+    /* eq S12/S17: nothing is left about the vertical */
+    CHECK(fabs(bal->yaw_Nm) <= 1e-9 * bal->weight_N * c->stature_m);
 }
 
+/* The back's share of the weight in one case; its balance checked too. */
 static double back_share(const struct ws_seat *s, const char *posture,
                          double recline, size_t body)
 {
@@ -206,8 +198,11 @@ static double back_share(const struct ws_seat *s, const char *posture,
     struct seat_force frc[SEAT_N_SEG];
     struct seat_balance bal;
     a_case(&c, posture, recline, &M.bodies[body]);
-    if (solve_case(s, &c, seg, frc, &bal) != 0)
+    if (solve_case(s, &c, seg, frc, &bal) != 0) {
+        CHECK(0);
         return NAN;
+    }
+    balance_ok(&c, frc, &bal);
     return bal.back_N / bal.weight_N;
 }
 
@@ -300,7 +295,9 @@ static void lean_balances_roll(void)
     CHECK_NEAR(lean_case(90, 0.5, &yaw2, &roll2, &W2), 0, 0, 1e-12);
     double l120 = lean_case(120, 0.8, &yaw, &roll, &W);
     CHECK_NEAR(lean_case(120, 0.2, &yaw2, &roll2, &W2), -l120, 1e-9, 1e-12);
-    CHECK_NEAR(yaw2, -yaw, 1e-9, 1e-9);
+    /* reclined the back splits too; the pan's friction still closes the
+     * moment about the vertical (S12) */
+    CHECK(fabs(yaw) <= 1e-9 * W * 1.75 && fabs(yaw2) <= 1e-9 * W * 1.75);
 }
 
 /* The joint reactions balance each part: the hip's (on the pelvis) and
@@ -376,6 +373,5 @@ int main(void)
     RUN(lean_balances_roll());
     RUN(joint_reactions());
     RUN(paper_balance_is_honest());
-    RUN(balance_sweep());
     return check_done();
 }
