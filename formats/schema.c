@@ -201,7 +201,6 @@ struct col_range {
 /* A body segment is shorter than the tallest stature and lighter than the
  * heaviest body (case_limits.h). */
 #define SEG_LEN_MAX_M SEG_STATURE_MAX_M
-#define SEG_MASS_MAX_KG_ SEG_MASS_MAX_KG
 /* Forces and moments: the heaviest body (300 kg) at 1 g is 3 kN; 1 MN
  * leaves room for any lever or friction amplification. */
 #define FORCE_MAX_N 1e6
@@ -220,7 +219,7 @@ struct col_range {
 
 static const struct col_range col_ranges[] = {
     {"segment", "seg",         1, SEAT_N_SEG, 0},
-    {"segment", "mass_kg",     0, SEG_MASS_MAX_KG_, 0},
+    {"segment", "mass_kg",     0, SEG_MASS_MAX_KG, 0},
     {"segment", "length_m",    0, SEG_LEN_MAX_M, 1},
     {"segment", "x0_m",        -SCENE_M, SCENE_M, 0},
     {"segment", "z0_m",        -SCENE_M, SCENE_M, 0},

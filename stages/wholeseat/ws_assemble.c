@@ -207,7 +207,7 @@ static int side_patch(const struct ws_seat *s, const struct seat_case *c,
     return 0;
 }
 
-static void com(const struct seat_segment *g, double p[2])
+void ws_com(const struct seat_segment *g, double p[2])
 {
     double e[2], n[2];
     ws_axes(g, e, n);
@@ -285,7 +285,7 @@ int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
     /* eq S9: gravity at each segment's centre of mass */
     for (int i = 0; i < SEAT_N_SEG; i++) {
         double q[2], w = seg[i].mass_kg * grav;
-        com(&seg[i], q);
+        ws_com(&seg[i], q);
         add_load(st, i + 1, -1, w * g[0], w * g[1], q[0], q[1]);
         st->weight_N += w;
     }
@@ -295,8 +295,8 @@ int ws_assemble(const struct ws_params *p, const struct ws_seat *s,
     st->floor_on = seg[SEG_CALF - 1].length_m >= s->seat_height_m;
     if (st->floor_on) {
         double q1[2], q2[2], m1 = seg[0].mass_kg, m2 = seg[1].mass_kg;
-        com(&seg[0], q1);
-        com(&seg[1], q2);
+        ws_com(&seg[0], q1);
+        ws_com(&seg[1], q2);
         double w = (m1 + m2) * grav;
         double qx = (m1 * q1[0] + m2 * q2[0]) / (m1 + m2);
         double qz = (m1 * q1[1] + m2 * q2[1]) / (m1 + m2);

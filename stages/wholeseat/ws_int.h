@@ -82,6 +82,9 @@ void ws_lean(double Sz, double Sx, const double G[2], double *lean_m,
  * n (e turned -90 degrees in the sagittal plane). */
 void ws_axes(const struct seat_segment *g, double e[2], double n[2]);
 
+/* A segment's centre of mass in the seat frame (com_m along its axis). */
+void ws_com(const struct seat_segment *g, double q[2]);
+
 /* Gravity's direction in the seat frame (pan angle alpha). */
 void ws_gravity_dir(const struct ws_seat *s, double g[2]);
 

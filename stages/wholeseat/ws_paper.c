@@ -56,7 +56,9 @@ int ws_paper_balance(const struct ws_params *p,
             return err_set(e, ERR_DATA, "segment %d: length %g m", i + 1,
                            s->length_m);
         ws_axes(s, ev, n);
-        double cx = s->x0_m + s->com_m * ev[0], cz = s->z0_m + s->com_m * ev[1];
+        double q[2];
+        ws_com(s, q);
+        double cx = q[0], cz = q[1];
         add(&all, 0, -w, cx, cz); /* gravity, the paper's -z */
         b.weight_N += w;
         if (i + 1 <= SEG_THIGH) {

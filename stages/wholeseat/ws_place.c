@@ -434,14 +434,6 @@ static void mark(const struct ws_seat *s, const struct seat_case *c,
     }
 }
 
-static void segment_com(const struct seat_segment *g, double q[2])
-{
-    double e[2], n[2];
-    ws_axes(g, e, n);
-    q[0] = g->x0_m + g->com_m * e[0];
-    q[1] = g->z0_m + g->com_m * e[1];
-}
-
 /* eq S13a, the start of the free sitting (S13b): the upper body
  * (segments 4-9, seg_build's shape) turned about the hip so that its
  * centre of mass is plumb over the ischial tuberosities (the lowest point
@@ -460,7 +452,7 @@ static double reference_pitch(const struct ws_seat *s,
     double H[2] = {h->x0_m, h->z0_m}, g[2], d[2] = {0, 0}, m = 0;
     for (int i = SEG_PELVIS - 1; i < SEAT_N_SEG; i++) {
         double q[2];
-        segment_com(&seg[i], q);
+        ws_com(&seg[i], q);
         d[0] += seg[i].mass_kg * (q[0] - H[0]);
         d[1] += seg[i].mass_kg * (q[1] - H[1]);
         m += seg[i].mass_kg;
